@@ -1,0 +1,196 @@
+"""The LeTFuser agent: six cameras + GNSS/IMU/speedometer in, a VehicleControl out.
+
+Config file (JSON)::
+
+    {
+      "model": "lite",                 # named model config ("paper" | "lite")
+      "model_options": {},             # e.g. {"no_side_sdc": true} (see named_config)
+      "weights": "weights/lite.safetensors",   # relative to this file; null = none
+      "allow_random_init": false,      # required (true) for "weights": null
+      "seed": 0,                       # random init seed
+      "control_mode": "one_of",        # one_of | both_must | pid_only | mlp_only
+      "controller": {},                # ControllerConfig overrides
+      "num_threads": null,             # torch intra-op threads (null: leave as is)
+      "tune_allocator": true           # keep freed memory in the process (faster on CPU)
+    }
+
+Problems with the file raise :class:`AgentConfigError`; problems with the
+weights :class:`agents.letfuser.weights.WeightsError`; both name the file.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import fields, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from agents.base import AutonomousAgent, RoadOption, Track, Transform, VehicleControl
+
+from .config import named_config
+from .controller import CONTROL_MODES, ControlDecision, ControllerConfig, LeTFuserController
+from .model import LeTFuser
+from .planner import RoutePlanner, command_index, gps_to_metres, target_to_local
+from .runtime import tune_cpu_allocator
+from .sensors import DEFAULT_RIG, depth_strip, letfuser_sensors, rgb_strip
+from .weights import load_weights
+
+
+def get_entry_point() -> str:
+    """Leaderboard convention: the agent class name of this module."""
+    return "LeTFuserAgent"
+
+
+class AgentConfigError(ValueError):
+    """The agent's config file is missing, malformed or inconsistent."""
+
+    def __init__(self, path: str, problem: str) -> None:
+        self.path = path
+        self.problem = problem
+        super().__init__(f"LeTFuser agent config '{path}': {problem}")
+
+
+_KEYS = {
+    "model", "model_options", "weights", "allow_random_init", "seed", "control_mode", "controller",
+    "num_threads", "tune_allocator",
+}
+
+
+def load_agent_settings(path: str | Path) -> dict[str, Any]:
+    """Read and check the agent config file; returns the settings with defaults filled."""
+    p = Path(path)
+    if not str(path):
+        raise AgentConfigError(str(path), "no config file given (the agent needs one)")
+    try:
+        data = json.loads(p.read_text())
+    except FileNotFoundError:
+        raise AgentConfigError(str(p), "not found") from None
+    except (OSError, json.JSONDecodeError) as exc:
+        raise AgentConfigError(str(p), f"not readable JSON ({exc})") from None
+    if not isinstance(data, dict):
+        raise AgentConfigError(str(p), "must hold a JSON object")
+    unknown = sorted(set(data) - _KEYS)
+    if unknown:
+        raise AgentConfigError(str(p), f"unknown keys {unknown}; known: {sorted(_KEYS)}")
+    settings = {
+        "model": "lite", "model_options": {}, "weights": None, "allow_random_init": False, "seed": 0,
+        "control_mode": "one_of", "controller": {}, "num_threads": None, "tune_allocator": True,
+    }
+    settings.update(data)
+    if settings["control_mode"] not in CONTROL_MODES:
+        raise AgentConfigError(str(p), f"control_mode {settings['control_mode']!r} not in {list(CONTROL_MODES)}")
+    if settings["weights"] is None and not settings["allow_random_init"]:
+        raise AgentConfigError(
+            str(p), '"weights" is null: give a weights file, or set "allow_random_init": true (tests only)'
+        )
+    if settings["weights"] is not None:
+        w = Path(settings["weights"])
+        settings["weights"] = str(w if w.is_absolute() else (p.parent / w))
+    return settings
+
+
+class LeTFuserAgent(AutonomousAgent):
+    """LeTFuser driving from three RGB-D cameras, GNSS, IMU and speedometer.
+
+    After :meth:`set_global_plan`, each :meth:`run_step` builds the 160×768
+    strip, finds the target point and command from the route, runs the
+    network under ``torch.inference_mode()`` and combines its PID and MLP
+    controls (``control_mode``).
+    """
+
+    def setup(self, path_to_conf_file: str) -> None:
+        self.track = Track.SENSORS
+        self.config_path = str(path_to_conf_file)
+        s = load_agent_settings(path_to_conf_file)
+        self.settings = s
+        if s["tune_allocator"]:
+            tune_cpu_allocator()
+        if s["num_threads"] is not None:
+            torch.set_num_threads(int(s["num_threads"]))
+        try:
+            model_cfg = named_config(s["model"], **dict(s["model_options"]))
+        except (ValueError, TypeError) as exc:
+            raise AgentConfigError(self.config_path, f"bad model config: {exc}") from None
+        if not model_cfg.control_branch and s["control_mode"] != "pid_only":
+            raise AgentConfigError(
+                self.config_path, f"the model has no control branch; control_mode must be 'pid_only', "
+                f"not {s['control_mode']!r}"
+            )
+        with torch.random.fork_rng():
+            torch.manual_seed(int(s["seed"]))
+            self.model = LeTFuser(model_cfg)
+        if s["weights"] is not None:
+            load_weights(self.model, s["weights"])
+        self.model.eval()
+        try:
+            known = {f.name for f in fields(ControllerConfig)}
+            overrides = dict(s["controller"])
+            if set(overrides) - known:
+                raise ValueError(f"unknown controller keys {sorted(set(overrides) - known)}")
+            ctrl_cfg = replace(ControllerConfig(), **overrides)
+        except (TypeError, ValueError) as exc:
+            raise AgentConfigError(self.config_path, str(exc)) from None
+        self.controller = LeTFuserController(s["control_mode"], ctrl_cfg)
+        self.rig = DEFAULT_RIG
+        self._planner: RoutePlanner | None = None
+        self.step = -1
+        self.last_decision: ControlDecision | None = None
+        self.last_target_point: np.ndarray | None = None
+        self.last_command: RoadOption | None = None
+        self.last_outputs: dict[str, torch.Tensor] | None = None
+
+    def sensors(self) -> list[dict[str, Any]]:
+        return letfuser_sensors(self.rig)
+
+    def set_global_plan(
+        self,
+        global_plan_gps: list[tuple[dict[str, float], RoadOption]],
+        global_plan_world_coord: list[tuple[Transform, RoadOption]],
+    ) -> None:
+        super().set_global_plan(global_plan_gps, global_plan_world_coord)
+        self._planner = RoutePlanner(min_distance=4.0, max_distance=50.0)
+        self._planner.set_route(global_plan_gps)
+
+    def route_target(self, gps: Any, compass: float) -> tuple[np.ndarray, RoadOption]:
+        """Target point (ego frame: x right, y = −forward) [m] and command for this tick."""
+        if self._planner is None:
+            raise RuntimeError("LeTFuserAgent.run_step called before set_global_plan")
+        position = gps_to_metres(float(gps[0]), float(gps[1]))
+        next_point, command = self._planner.run_step(position)
+        return target_to_local(next_point, position, compass), command
+
+    def model_inputs(self, input_data: dict[str, tuple[int, Any]]) -> tuple[tuple[torch.Tensor, ...], float]:
+        """The model's five input tensors (batch 1) and the measured speed [m/s]."""
+        rgb = rgb_strip(input_data, self.rig)
+        depth = depth_strip(input_data, self.rig)
+        compass = float(np.asarray(input_data["imu"][1])[-1])
+        speed = float(input_data["speed"][1]["speed"])
+        target, command = self.route_target(input_data["gps"][1], compass)
+        self.last_target_point, self.last_command = target, command
+        tensors = (
+            torch.from_numpy(rgb).permute(2, 0, 1).unsqueeze(0),
+            torch.from_numpy(depth).view(1, 1, *depth.shape),
+            torch.from_numpy(np.asarray(target, dtype=np.float32)).view(1, 2),
+            torch.tensor([[speed]], dtype=torch.float32),
+            torch.tensor([command_index(command)], dtype=torch.long),
+        )
+        return tensors, speed
+
+    def run_step(self, input_data: dict[str, tuple[int, Any]], timestamp: float) -> VehicleControl:
+        self.step += 1
+        inputs, speed = self.model_inputs(input_data)
+        with torch.inference_mode():
+            out = self.model(*inputs)
+        self.last_outputs = out
+        decision = self.controller.step(
+            out["waypoints"][0].numpy(), speed,
+            float(out["steer"][0]), float(out["throttle"][0]), float(out["brake"][0]),
+        )
+        self.last_decision = decision
+        return VehicleControl(steer=decision.steer, throttle=decision.throttle, brake=decision.brake)
+
+    def destroy(self) -> None:
+        self.last_outputs = None
+        self._planner = None

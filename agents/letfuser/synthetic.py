@@ -1,0 +1,66 @@
+"""Synthetic sensor data for the LeTFuser agent (tests and benchmarks): a flat
+ground plane under a sky, seen by the six cameras, plus GNSS/IMU/speedometer
+readings for a given pose, in the leaderboard's ``input_data`` format.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from .sensors import CAMERA_POSITIONS, DEFAULT_RIG, CameraRig, encode_depth
+
+EARTH_RADIUS = 6378137.0
+"""CARLA's GNSS sphere radius [m]."""
+
+
+def world_to_gnss(x: float, y: float, lat_ref: float = 0.0, lon_ref: float = 0.0) -> tuple[float, float]:
+    """CARLA world position [m] (x east, y south) → (lat, lon) [deg], CARLA's Mercator."""
+    scale = math.cos(math.radians(lat_ref))
+    mx = scale * lon_ref * math.pi * EARTH_RADIUS / 180.0 + x
+    my = scale * EARTH_RADIUS * math.log(math.tan((90.0 + lat_ref) * math.pi / 360.0)) - y
+    lon = mx * 180.0 / (math.pi * EARTH_RADIUS * scale)
+    lat = 360.0 * math.atan(math.exp(my / (EARTH_RADIUS * scale))) / math.pi - 90.0
+    return lat, lon
+
+
+def ground_plane_depth(rig: CameraRig = DEFAULT_RIG, far: float = 1000.0) -> np.ndarray:
+    """Planar depth [m] of a flat ground seen by a level camera at height ``rig.z``; sky = ``far``."""
+    f = rig.width / (2.0 * math.tan(math.radians(rig.fov) / 2.0))
+    v = np.arange(rig.height, dtype=np.float64) + 0.5 - rig.height / 2.0  # rows below the horizon > 0
+    with np.errstate(divide="ignore"):
+        d = np.where(v > 0, rig.z * f / np.maximum(v, 1e-9), far)
+    return np.repeat(np.minimum(d, far)[:, None], rig.width, axis=1)
+
+
+def synthetic_input_data(
+    x: float = 0.0,
+    y: float = 0.0,
+    compass: float = 0.0,
+    speed: float = 0.0,
+    frame: int = 0,
+    seed: int = 0,
+    rig: CameraRig = DEFAULT_RIG,
+) -> dict[str, tuple[int, Any]]:
+    """``input_data`` for the agent at world pose ``(x, y)`` [m], heading ``compass`` [rad], ``speed`` [m/s].
+
+    Cameras show grey ground with noise under a blue sky (BGRA), depth cameras
+    the ground plane (CARLA encoding).
+    """
+    rng = np.random.default_rng(seed)
+    depth_bgra = encode_depth(ground_plane_depth(rig))
+    sky = np.arange(rig.height) < rig.height // 2
+    data: dict[str, tuple[int, Any]] = {}
+    for pos in CAMERA_POSITIONS:
+        img = np.empty((rig.height, rig.width, 4), np.uint8)
+        img[..., :3] = rng.integers(90, 140, size=(rig.height, rig.width, 3), dtype=np.uint8)
+        img[sky, :, :3] = (180, 130, 70)  # BGR of the sky
+        img[..., 3] = 255
+        data[f"rgb_{pos}"] = (frame, img)
+        data[f"depth_{pos}"] = (frame, depth_bgra.copy())
+    lat, lon = world_to_gnss(x, y)
+    data["gps"] = (frame, np.array([lat, lon, 0.0]))
+    data["imu"] = (frame, np.array([0.0, 0.0, 9.81, 0.0, 0.0, 0.0, compass]))
+    data["speed"] = (frame, {"speed": float(speed)})
+    return data

@@ -1,0 +1,163 @@
+"""Sensor speed: LeTFuser rig renders per second on one core.
+
+    python benchmarks/sensor_speed.py                 # busy synthetic town
+    python benchmarks/sensor_speed.py --town town05   # a real town (see load_town_scene)
+
+Prints, for an ego driving 0.5 m per frame along a street with moving traffic:
+
+* rig renders/s — the three LeTFuser cameras (yaw −60/0/+60, 320×160, fov 60),
+  each producing rgb + planar depth + semantics in one pass (one njit call);
+* suite reads/s — ``SensorSuite.read`` of the agent's full sensor list
+  (3 rgb + 3 depth in CARLA BGRA encoding, imu, gps, speed), and of the
+  data-collection list with 3 semantic cameras added;
+* strip builds/s — the 160×768 rgb/depth strips from ``input_data``.
+
+Runs on one core: numba threads are set to 1 before numba is imported and
+the process is pinned to one CPU (``--no-pin`` to skip). The first frame
+(compilation, or cache load) is excluded; each figure is the best of
+``--repeat`` passes over the route.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import numpy as np  # noqa: E402
+
+from envs.sensors import (  # noqa: E402
+    LETFUSER_RIG,
+    LETFUSER_RIG_WITH_SEMANTICS,
+    CameraRenderer,
+    EgoKinematics,
+    PreparedScene,
+    SensorSuite,
+    random_lighting,
+    strips_from_input_data,
+)
+from envs.sensors.transforms import Mount  # noqa: E402
+from envs.world.geometry import BoxSet, Mesh  # noqa: E402
+
+RIG_MOUNTS = [Mount(1.3, 0.0, 2.3, 0.0, 0.0, yaw) for yaw in (-60.0, 0.0, 60.0)]
+
+
+@dataclass
+class BenchScene:
+    """What the benchmark drives through.
+
+    Attributes:
+        name: printed label.
+        mesh: the static world.
+        egos: ego states along the route, one per frame.
+        boxes: callable frame index → this frame's dynamic boxes (ego excluded).
+    """
+
+    name: str
+    mesh: Mesh
+    egos: list[EgoKinematics]
+    boxes: Callable[[int], BoxSet]
+
+
+def synthetic_scene(frames: int, seed: int) -> BenchScene:
+    """The busy synthetic town of :mod:`envs.sensors.testing_scene`, traffic moving at 5–10 m/s."""
+    from envs.sensors.testing_scene import make_test_town
+
+    town = make_test_town(seed)
+    step = 0.5  # m per frame: 10 m/s at 20 Hz
+    egos = [EgoKinematics(town.ego.x + k * step, town.ego.y, 0.0, town.ego.yaw, speed=10.0) for k in range(frames)]
+    base = town.boxes
+    moving = base.semantic == 10
+    speed = np.where(moving, np.random.default_rng(seed).uniform(5.0, 10.0, len(base)), 0.0) * 0.05
+    heading = np.stack([np.cos(base.yaw), np.sin(base.yaw)], 1)
+
+    def boxes(k: int) -> BoxSet:
+        return BoxSet(base.center + heading * (speed * k)[:, None], base.z0, base.length, base.width,
+                      base.height, base.yaw, base.semantic, base.color)
+
+    return BenchScene(f"synthetic town (seed {seed})", town.mesh, egos, boxes)
+
+
+def load_town_scene(name: str, frames: int, seed: int) -> BenchScene:
+    """=== FULL-ENV PART (for the lead): a real town and its traffic. ===
+
+    Build ``name`` with ``envs.world`` (its ``town.mesh``), pick a route, and
+    return the ego states of ``frames`` consecutive ticks plus a callable
+    giving each tick's dynamic BoxSet (vehicles, walkers, cyclists,
+    traffic-light lamps), e.g. by stepping ``DrivingEnv`` with the expert.
+    """
+    raise SystemExit(f"--town {name}: not wired yet; fill in load_town_scene() in {__file__}")
+
+
+def _best_rate(fn: Callable[[int], object], frames: int, repeat: int) -> tuple[float, float]:
+    """(best frames/s, best CPU ms per frame) over ``repeat`` passes of frames 1..frames-1."""
+    fn(0)  # compile / warm caches
+    best_rate, best_cpu = 0.0, float("inf")
+    for _ in range(repeat):
+        t, c = time.perf_counter(), time.process_time()
+        for k in range(1, frames):
+            fn(k)
+        wall, cpu = time.perf_counter() - t, time.process_time() - c
+        best_rate = max(best_rate, (frames - 1) / wall)
+        best_cpu = min(best_cpu, cpu / (frames - 1) * 1e3)
+    return best_rate, best_cpu
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--town", default="synthetic", help="'synthetic' (default) or a town name, e.g. town05")
+    ap.add_argument("--frames", type=int, default=200, help="route length in frames (0.5 m apart)")
+    ap.add_argument("--repeat", type=int, default=3, help="passes over the route; the best is printed")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--view-range", type=float, default=150.0, help="camera culling radius [m]")
+    ap.add_argument("--no-pin", action="store_true", help="do not pin the process to one CPU")
+    args = ap.parse_args(argv)
+
+    import numba
+
+    numba.set_num_threads(1)
+    if not args.no_pin and hasattr(os, "sched_setaffinity"):
+        cpu = sorted(os.sched_getaffinity(0))[-1]
+        os.sched_setaffinity(0, {cpu})
+    t0 = time.perf_counter()
+    bench = synthetic_scene(args.frames, args.seed) if args.town == "synthetic" \
+        else load_town_scene(args.town, args.frames, args.seed)
+    t1 = time.perf_counter()
+    scene = PreparedScene(bench.mesh)
+    t2 = time.perf_counter()
+    lighting = random_lighting(np.random.default_rng(args.seed))
+    print(f"scene: {bench.name}: {bench.mesh.n_faces} faces, {len(bench.boxes(0))} boxes; "
+          f"built in {t1 - t0:.2f} s, prepared (grid {scene.nx}x{scene.ny} of {scene.cell_size:.0f} m) "
+          f"in {t2 - t1:.2f} s")
+    print(f"one core: numba threads = {numba.get_num_threads()}, "
+          f"affinity = {sorted(os.sched_getaffinity(0)) if hasattr(os, 'sched_getaffinity') else 'n/a'}")
+
+    rig = CameraRenderer(scene, 320, 160, 60.0, view_range=args.view_range)
+    egos, boxes = bench.egos, bench.boxes
+    n = len(egos)
+    box_cache = [boxes(k) for k in range(n)]  # traffic is not part of the sensor cost
+
+    rate, cpu = _best_rate(lambda k: rig.render_mounts(egos[k], RIG_MOUNTS, box_cache[k], lighting), n, args.repeat)
+    print(f"rig renders/s (3 cameras x rgb+depth+semantic, 320x160): {rate:7.1f}   ({cpu:.2f} ms CPU per rig)")
+
+    for label, specs in (("LETFUSER_RIG", LETFUSER_RIG), ("LETFUSER_RIG_WITH_SEMANTICS", LETFUSER_RIG_WITH_SEMANTICS)):
+        suite = SensorSuite(specs, scene, view_range=args.view_range)
+        rate, cpu = _best_rate(lambda k: suite.read(egos[k], box_cache[k], k, lighting), n, args.repeat)
+        print(f"suite reads/s, {label} ({len(specs)} sensors, {suite.n_render_passes} passes, CARLA BGRA): "
+              f"{rate:7.1f}   ({cpu:.2f} ms CPU per read)")
+
+    suite = SensorSuite(LETFUSER_RIG, scene, view_range=args.view_range)
+    data = suite.read(egos[0], box_cache[0], 0, lighting)
+    rate, cpu = _best_rate(lambda k: strips_from_input_data(data), min(n, 100), args.repeat)
+    print(f"strip builds/s (rgb + depth 160x768 from input_data): {rate:7.1f}   ({cpu:.2f} ms CPU)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

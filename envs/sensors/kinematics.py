@@ -1,0 +1,132 @@
+"""Ego state and the non-visual sensors: GNSS, IMU, speedometer (pure functions).
+
+Conventions (CARLA): world x east, y south, z up (left-handed); yaw [rad]
+positive from +x towards +y (clockwise seen from above); vehicle frame x
+forward, y right, z up.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from envs.sensors.transforms import Mount, rotation_matrix_rad
+
+__all__ = [
+    "EgoKinematics",
+    "EARTH_RADIUS_M",
+    "GRAVITY",
+    "gnss_from_location",
+    "location_from_gnss",
+    "compass_from_yaw",
+    "read_gnss",
+    "read_imu",
+    "read_speedometer",
+]
+
+EARTH_RADIUS_M: float = 6378137.0
+#: CARLA's IMU adds this to the world-frame z acceleration (so a car at rest reads az = +9.81).
+GRAVITY: float = 9.81
+TWO_PI = 2.0 * math.pi
+
+
+@dataclass(frozen=True)
+class EgoKinematics:
+    """The ego state sensors read.
+
+    Attributes:
+        x, y, z: vehicle origin in the world [m] (z at ground level, as CARLA's actor location).
+        yaw: heading [rad], CARLA sign (from +x towards +y).
+        speed: forward speed [m/s] (signed; negative when reversing).
+        accel_long: acceleration along the vehicle x axis [m/s²].
+        accel_lat: acceleration along the vehicle y axis (to the right) [m/s²];
+            a car turning right at speed v, yaw rate r has accel_lat = v·r > 0.
+        yaw_rate: d(yaw)/dt [rad/s]; positive turning right (clockwise from above).
+        pitch, roll: attitude [rad], CARLA signs (nose up, right side down); 0 on flat towns.
+    """
+
+    x: float
+    y: float
+    z: float
+    yaw: float
+    speed: float = 0.0
+    accel_long: float = 0.0
+    accel_lat: float = 0.0
+    yaw_rate: float = 0.0
+    pitch: float = 0.0
+    roll: float = 0.0
+
+    def rotation(self) -> np.ndarray:
+        """(3, 3) world-from-vehicle rotation."""
+        return rotation_matrix_rad(self.roll, self.pitch, self.yaw)
+
+    def point_to_world(self, p_vehicle: np.ndarray) -> np.ndarray:
+        """(3,) vehicle-frame point → world [m]."""
+        return np.array([self.x, self.y, self.z]) + self.rotation() @ np.asarray(p_vehicle, np.float64)
+
+
+def gnss_from_location(
+    x: float, y: float, z: float, lat_ref: float = 0.0, lon_ref: float = 0.0, alt_ref: float = 0.0
+) -> tuple[float, float, float]:
+    """World location [m] → (lat, lon [deg], alt [m]) with CARLA's Mercator (``GeoLocation``)."""
+    scale = math.cos(lat_ref * math.pi / 180.0)
+    mx = scale * lon_ref * math.pi * EARTH_RADIUS_M / 180.0 + x
+    my = scale * EARTH_RADIUS_M * math.log(math.tan((90.0 + lat_ref) * math.pi / 360.0)) - y
+    lon = mx * 180.0 / (math.pi * EARTH_RADIUS_M * scale)
+    lat = 360.0 * math.atan(math.exp(my / (EARTH_RADIUS_M * scale))) / math.pi - 90.0
+    return lat, lon, alt_ref + z
+
+
+def location_from_gnss(
+    lat: float, lon: float, alt: float = 0.0, lat_ref: float = 0.0, lon_ref: float = 0.0, alt_ref: float = 0.0
+) -> tuple[float, float, float]:
+    """Inverse of :func:`gnss_from_location`: (lat, lon [deg], alt [m]) → world (x, y, z) [m]."""
+    scale = math.cos(lat_ref * math.pi / 180.0)
+    mx = lon * math.pi * EARTH_RADIUS_M * scale / 180.0
+    my = EARTH_RADIUS_M * scale * math.log(math.tan((90.0 + lat) * math.pi / 360.0))
+    x = mx - scale * lon_ref * math.pi * EARTH_RADIUS_M / 180.0
+    y = scale * EARTH_RADIUS_M * math.log(math.tan((90.0 + lat_ref) * math.pi / 360.0)) - my
+    return x, y, alt - alt_ref
+
+
+def compass_from_yaw(yaw: float) -> float:
+    """CARLA compass [rad] in [0, 2π): 0 facing north (−y), π/2 facing east (+x), clockwise."""
+    c = (yaw + 0.5 * math.pi) % TWO_PI
+    return 0.0 if c >= TWO_PI else c
+
+
+def read_gnss(ego: EgoKinematics, mount: Mount = Mount(), lat_ref: float = 0.0, lon_ref: float = 0.0) -> np.ndarray:
+    """``sensor.other.gnss`` data: float64 [lat, lon, alt] of the mount point (noise-free)."""
+    p = ego.point_to_world(mount.translation())
+    return np.array(gnss_from_location(p[0], p[1], p[2], lat_ref, lon_ref), np.float64)
+
+
+def read_imu(ego: EgoKinematics, mount: Mount = Mount()) -> np.ndarray:
+    """``sensor.other.imu`` data: float64 [ax, ay, az, gx, gy, gz, compass] (noise-free).
+
+    As CARLA's ``InertialMeasurementUnit``: the accelerometer reads the mount
+    point's acceleration plus +9.81 on world z, expressed in the sensor frame
+    (x forward, y right, z up: a car at rest reads (0, 0, 9.81); braking gives
+    ax < 0; turning right at speed gives ay > 0). The acceleration of the
+    mount point adds the centripetal term −r²·(mx, my) of a yaw rate r at
+    mount offset (mx, my); the angular-acceleration term is neglected. The
+    gyroscope reads the body rate (0, 0, yaw_rate) in the sensor frame
+    (CARLA's left-handed frame: turning right gives gz > 0). The compass is
+    the heading of the sensor's forward axis, 0 = north (−y), clockwise.
+    """
+    r_wv = ego.rotation()
+    r_vs = mount.rotation()
+    w = ego.yaw_rate
+    a_v = np.array([ego.accel_long - w * w * mount.x, ego.accel_lat - w * w * mount.y, 0.0])
+    f_v = a_v + r_wv.T @ np.array([0.0, 0.0, GRAVITY])
+    acc = r_vs.T @ f_v
+    gyro = r_vs.T @ np.array([0.0, 0.0, w])
+    fwd = r_wv @ r_vs[:, 0]
+    compass = compass_from_yaw(math.atan2(fwd[1], fwd[0])) if abs(fwd[0]) + abs(fwd[1]) > 1e-12 else 0.0
+    return np.array([acc[0], acc[1], acc[2], gyro[0], gyro[1], gyro[2], compass], np.float64)
+
+
+def read_speedometer(ego: EgoKinematics) -> dict[str, float]:
+    """``sensor.speedometer`` data: {'speed': forward speed [m/s]}."""
+    return {"speed": float(ego.speed)}

@@ -1,0 +1,614 @@
+"""The njit rasteriser kernel: rgb + planar depth + semantics in one pass.
+
+This module holds the compiled code only; :mod:`envs.sensors.renderer` wraps
+it (scene preparation, camera poses, output allocation). Everything runs on
+one core (``parallel=False``) and is compiled once (``cache=True``).
+
+Algorithm, per camera (all cameras of one call share resolution and fov):
+
+1. **Cull.** The static mesh is bucketed in a 2D grid (x, y) once. A camera
+   visits only the cells whose bounding circle lies within ``view_range`` and
+   inside the horizontal wedge of its frustum (the xy projection of the four
+   corner rays: exact for any roll/pitch unless the camera looks steeply
+   down, in which case the wedge test is skipped). Cells are visited front to
+   back; a per-face stamp stops a face listed in several cells from being
+   drawn twice. Boxes (convex, closed) are drawn first and back-face culled.
+2. **Occlusion.** A coarse buffer keeps, per 8×8 pixel tile, the farthest
+   stored inverse depth (recomputed lazily for tiles written since). A cell
+   (its xy square × the z range of its faces) or a face whose nearest point is
+   behind every pixel of the tiles it covers is skipped. Conservative: it
+   never removes a visible face.
+3. **Clip.** Faces entirely outside a side plane are dropped; faces crossing
+   the near plane (``x_cam = near``) are clipped to a triangle or quad (the
+   ground extends under the camera). The intersection on an edge is computed
+   from its inside end, so faces sharing an edge get bit-identical vertices.
+4. **Rasterise.** Scanline spans from edge functions: per pixel row the span is
+   the intersection of the three edges' crossing abscissae; pixel centres
+   (i + 0.5, j + 0.5) on an edge are included by both neighbours (edges use a
+   canonical vertex order, so a shared edge crosses each row at the same
+   abscissa in both faces: no cracks). The inverse depth ``w = 1/x_cam`` is
+   evaluated from the face plane in camera space; it is exactly affine in
+   screen space (perspective-correct), so depth is exact per pixel. The
+   z-buffer keeps ``w`` (float32) and a key ``triangle id | layer << 24``.
+5. **Decals.** When an incoming fragment and the stored one agree in ``w`` to
+   within ``decal_tol`` (relative) the higher layer wins; otherwise the
+   nearer one does. Depth is never offset.
+6. **Resolve.** Per pixel: the triangle's colour (Lambert from the sun +
+   ambient, tinted; computed per face and camera with the normal turned
+   towards the camera), optional fog by distance, or the sky gradient
+   (semantic 13, depth 1000 m) where nothing was hit. Writes BGRA uint8,
+   float32 planar depth [m] and uint8 tags, aligned pixel for pixel.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+FAR_PLANE: float = 1000.0
+SKY_TAG: int = 13
+TILE_SHIFT: int = 3  # 8x8 pixel occlusion tiles
+MAX_LAYER: int = 127
+MAX_TRIANGLES: int = 1 << 24
+
+# Box quads: corner indices (bottom fl, fr, rr, rl = 0..3; top = 4..7) and the
+# outward normal in the box frame as (forward, right, up) signs.
+BOX_QUADS = np.array(
+    [
+        [0, 1, 5, 4],  # front
+        [1, 2, 6, 5],  # right
+        [2, 3, 7, 6],  # rear
+        [3, 0, 4, 7],  # left
+        [4, 5, 6, 7],  # top
+        [0, 3, 2, 1],  # bottom
+    ],
+    np.int64,
+)
+BOX_NORMALS = np.array(
+    [[1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], np.float64
+)
+
+
+@njit(cache=True, inline="always")
+def _edge_setup(pu, pv, qu, qv, ru, rv):
+    """Span bound of one edge: (kind, Pu, Pv, k); kind 0 none, 1 lower, 2 upper.
+
+    The edge is taken in a canonical vertex order so that the two faces
+    sharing it compute the same crossing ``x = Pu + k (y - Pv)``.
+    """
+    if pu > qu or (pu == qu and pv > qv):
+        pu, pv, qu, qv = qu, qv, pu, pv
+    a = qv - pv
+    b = qu - pu
+    if a == 0.0:
+        return 0, pu, pv, 0.0
+    side = a * (ru - pu) - b * (rv - pv)
+    k = b / a
+    if side * a > 0.0:
+        return 1, pu, pv, k
+    return 2, pu, pv, k
+
+
+@njit(cache=True, inline="always")
+def _pixel_range(lo, hi, n):
+    """Indices of pixel centres (k + 0.5) within [lo, hi], clamped to [0, n - 1]."""
+    k0 = max(0, math.ceil(max(lo, -1.0) - 0.5))
+    k1 = min(n - 1, math.floor(min(hi, n + 1.0) - 0.5))
+    return k0, k1
+
+
+@njit(cache=True)
+def _occluded(i0, i1, j0, j1, wmax, tile_minw, tile_dirty, wbuf, width, height):
+    """True if every 8x8 tile overlapping pixels [i0..i1] x [j0..j1] is nearer than ``wmax``.
+
+    Dirty tiles get their farthest inverse depth recomputed first.
+    """
+    for ty in range(j0 >> TILE_SHIFT, (j1 >> TILE_SHIFT) + 1):
+        for tx in range(i0 >> TILE_SHIFT, (i1 >> TILE_SHIFT) + 1):
+            if tile_dirty[ty, tx]:
+                m = np.inf
+                for j in range(ty << TILE_SHIFT, min(height, (ty + 1) << TILE_SHIFT)):
+                    for i in range(tx << TILE_SHIFT, min(width, (tx + 1) << TILE_SHIFT)):
+                        if wbuf[j, i] < m:
+                            m = wbuf[j, i]
+                tile_minw[ty, tx] = m
+                tile_dirty[ty, tx] = 0
+            if tile_minw[ty, tx] <= wmax:
+                return False
+    return True
+
+
+@njit(cache=True)
+def _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
+                wbuf, kbuf, tile_dirty, width, height):
+    """Scan-convert one screen triangle into the w / key buffers."""
+    area = (u1 - u0) * (v2 - v0) - (u2 - u0) * (v1 - v0)
+    if area == 0.0:
+        return
+    j0, j1 = _pixel_range(min(v0, min(v1, v2)), max(v0, max(v1, v2)), height)
+    ib0, ib1 = _pixel_range(min(u0, min(u1, u2)), max(u0, max(u1, u2)), width)
+    if j0 > j1 or ib0 > ib1:
+        return
+    t0, a0u, a0v, k0 = _edge_setup(u0, v0, u1, v1, u2, v2)
+    t1, a1u, a1v, k1 = _edge_setup(u1, v1, u2, v2, u0, v0)
+    t2, a2u, a2v, k2 = _edge_setup(u2, v2, u0, v0, u1, v1)
+    lo_clamp = -1.0
+    hi_clamp = width + 1.0
+    tol_hi = 1.0 + tol
+    tol_lo = 1.0 - tol
+    for j in range(j0, j1 + 1):
+        y = j + 0.5
+        i0 = ib0
+        i1 = ib1
+        if t0 != 0:
+            xb = min(max(a0u + k0 * (y - a0v), lo_clamp), hi_clamp)
+            if t0 == 1:
+                i0 = max(i0, math.ceil(xb - 0.5))
+            else:
+                i1 = min(i1, math.floor(xb - 0.5))
+        if t1 != 0:
+            xb = min(max(a1u + k1 * (y - a1v), lo_clamp), hi_clamp)
+            if t1 == 1:
+                i0 = max(i0, math.ceil(xb - 0.5))
+            else:
+                i1 = min(i1, math.floor(xb - 0.5))
+        if t2 != 0:
+            xb = min(max(a2u + k2 * (y - a2v), lo_clamp), hi_clamp)
+            if t2 == 1:
+                i0 = max(i0, math.ceil(xb - 0.5))
+            else:
+                i1 = min(i1, math.floor(xb - 0.5))
+        if i0 > i1:
+            continue
+        ty = j >> TILE_SHIFT
+        for tx in range(i0 >> TILE_SHIFT, (i1 >> TILE_SHIFT) + 1):
+            tile_dirty[ty, tx] = 1
+        w = wa * (i0 + 0.5) + wb * y + wc
+        for i in range(i0, i1 + 1):
+            wold = wbuf[j, i]
+            if w > wold:
+                if w > wold * tol_hi or layer >= (kbuf[j, i] >> 24):
+                    wbuf[j, i] = w
+                    kbuf[j, i] = key
+            elif layer > 0 and w >= wold * tol_lo and layer > (kbuf[j, i] >> 24):
+                wbuf[j, i] = w
+                kbuf[j, i] = key
+            w += wa
+
+
+@njit(cache=True)
+def _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, key, layer,
+               fx, fy, cx, cy, width, height, near, tol,
+               wbuf, kbuf, tile_minw, tile_dirty, occlusion):
+    """Cull, near-clip, project and rasterise one camera-space triangle.
+
+    Camera space: x forward (depth), y right, z up [m]. Returns True if the
+    face was handed to the scan converter (it may still cover no pixel centre).
+    """
+    # side planes through the camera centre: all three vertices outside one -> cull
+    if cx * x0 + fx * y0 < 0.0 and cx * x1 + fx * y1 < 0.0 and cx * x2 + fx * y2 < 0.0:
+        return False
+    rw = width - cx
+    if rw * x0 - fx * y0 < 0.0 and rw * x1 - fx * y1 < 0.0 and rw * x2 - fx * y2 < 0.0:
+        return False
+    if cy * x0 - fy * z0 < 0.0 and cy * x1 - fy * z1 < 0.0 and cy * x2 - fy * z2 < 0.0:
+        return False
+    bh = height - cy
+    if bh * x0 + fy * z0 < 0.0 and bh * x1 + fy * z1 < 0.0 and bh * x2 + fy * z2 < 0.0:
+        return False
+    in0 = x0 >= near
+    in1 = x1 >= near
+    in2 = x2 >= near
+    if not (in0 or in1 or in2):
+        return False
+    if x0 > FAR_PLANE and x1 > FAR_PLANE and x2 > FAR_PLANE:
+        return False
+    all_in = in0 and in1 and in2
+    u0 = v0 = u1 = v1 = u2 = v2 = 0.0
+    if all_in:
+        iw0 = 1.0 / x0
+        iw1 = 1.0 / x1
+        iw2 = 1.0 / x2
+        u0 = cx + fx * y0 * iw0
+        v0 = cy - fy * z0 * iw0
+        u1 = cx + fx * y1 * iw1
+        v1 = cy - fy * z1 * iw1
+        u2 = cx + fx * y2 * iw2
+        v2 = cy - fy * z2 * iw2
+        j0, j1 = _pixel_range(min(v0, min(v1, v2)), max(v0, max(v1, v2)), height)
+        i0, i1 = _pixel_range(min(u0, min(u1, u2)), max(u0, max(u1, u2)), width)
+        if j0 > j1 or i0 > i1:
+            return False
+        wmax = max(iw0, max(iw1, iw2)) * (1.0 + tol)
+        if occlusion and _occluded(i0, i1, j0, j1, wmax, tile_minw, tile_dirty, wbuf, width, height):
+            return False
+    # plane of the face in camera space: n . p = d ; w = 1/x is affine in (u, v)
+    ex1, ey1, ez1 = x1 - x0, y1 - y0, z1 - z0
+    ex2, ey2, ez2 = x2 - x0, y2 - y0, z2 - z0
+    nx = ey1 * ez2 - ez1 * ey2
+    ny = ez1 * ex2 - ex1 * ez2
+    nz = ex1 * ey2 - ey1 * ex2
+    d = nx * x0 + ny * y0 + nz * z0
+    nn2 = nx * nx + ny * ny + nz * nz
+    if nn2 == 0.0 or d * d <= 1e-14 * nn2:
+        return False  # degenerate, or seen exactly edge-on (plane within 0.1 um of the eye)
+    inv_d = 1.0 / d
+    wa = ny * inv_d / fx
+    wb = -nz * inv_d / fy
+    wc = (nx - ny * cx / fx + nz * cy / fy) * inv_d
+    if all_in:
+        _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
+                    wbuf, kbuf, tile_dirty, width, height)
+        return True
+    # near clipping (Sutherland-Hodgman on x >= near) into <= 4 vertices
+    n_out = 0
+    qx = qy = qz = 0.0
+    px0 = py0 = pz0 = px1 = py1 = pz1 = px2 = py2 = pz2 = px3 = py3 = pz3 = 0.0
+    for e in range(3):
+        if e == 0:
+            ax, ay, az, a_in = x0, y0, z0, in0
+            bx, by, bz, b_in = x1, y1, z1, in1
+        elif e == 1:
+            ax, ay, az, a_in = x1, y1, z1, in1
+            bx, by, bz, b_in = x2, y2, z2, in2
+        else:
+            ax, ay, az, a_in = x2, y2, z2, in2
+            bx, by, bz, b_in = x0, y0, z0, in0
+        for step in range(2):
+            emit = False
+            if step == 0:
+                if a_in:
+                    qx, qy, qz = ax, ay, az
+                    emit = True
+            elif a_in != b_in:
+                # intersection computed from the inside end: same bits for a shared edge
+                if a_in:
+                    sx, sy, sz, ox, oy, oz = ax, ay, az, bx, by, bz
+                else:
+                    sx, sy, sz, ox, oy, oz = bx, by, bz, ax, ay, az
+                t = (near - sx) / (ox - sx)
+                qx = near
+                qy = sy + t * (oy - sy)
+                qz = sz + t * (oz - sz)
+                emit = True
+            if emit:
+                if n_out == 0:
+                    px0, py0, pz0 = qx, qy, qz
+                elif n_out == 1:
+                    px1, py1, pz1 = qx, qy, qz
+                elif n_out == 2:
+                    px2, py2, pz2 = qx, qy, qz
+                else:
+                    px3, py3, pz3 = qx, qy, qz
+                n_out += 1
+    u0 = cx + fx * py0 / px0
+    v0 = cy - fy * pz0 / px0
+    u1 = cx + fx * py1 / px1
+    v1 = cy - fy * pz1 / px1
+    u2 = cx + fx * py2 / px2
+    v2 = cy - fy * pz2 / px2
+    _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
+                wbuf, kbuf, tile_dirty, width, height)
+    if n_out == 4:
+        u3 = cx + fx * py3 / px3
+        v3 = cy - fy * pz3 / px3
+        _raster_tri(u0, v0, u2, v2, u3, v3, wa, wb, wc, key, layer, tol,
+                    wbuf, kbuf, tile_dirty, width, height)
+    return True
+
+
+@njit(cache=True, inline="always")
+def _shade(nx, ny, nz, vx, vy, vz, camx, camy, camz, r, g, b, light):
+    """Packed BGRA (uint32, little-endian B first) of a lit face with world normal n.
+
+    Lambert term from the sun on the side of the face the camera sees, plus ambient, tinted.
+    """
+    if nx * (camx - vx) + ny * (camy - vy) + nz * (camz - vz) < 0.0:
+        nx, ny, nz = -nx, -ny, -nz
+    lam = nx * light[0] + ny * light[1] + nz * light[2]
+    if lam < 0.0:
+        lam = 0.0
+    s = light[3] + light[4] * lam
+    cr = np.uint32(min(255.0, r * s * light[5]) + 0.5)
+    cg = np.uint32(min(255.0, g * s * light[6]) + 0.5)
+    cb = np.uint32(min(255.0, b * s * light[7]) + 0.5)
+    return cb | (cg << np.uint32(8)) | (cr << np.uint32(16)) | np.uint32(0xFF000000)
+
+
+@njit(cache=True)
+def box_geometry(boxes):
+    """World corners (N, 8, 3) and quad normals (N, 6, 3) of oriented boxes.
+
+    ``boxes`` is (N, 7): centre x, centre y, bottom z, length, width, height,
+    yaw [m, rad].
+    """
+    n = boxes.shape[0]
+    corners = np.empty((n, 8, 3), np.float64)
+    normals = np.empty((n, 6, 3), np.float64)
+    sl = (1.0, 1.0, -1.0, -1.0)
+    sw = (-1.0, 1.0, 1.0, -1.0)
+    for b in range(n):
+        bx, by, bz, ln, wd, ht, yaw = (boxes[b, 0], boxes[b, 1], boxes[b, 2], boxes[b, 3],
+                                       boxes[b, 4], boxes[b, 5], boxes[b, 6])
+        c = math.cos(yaw)
+        s = math.sin(yaw)
+        for k in range(4):
+            lx = sl[k] * 0.5 * ln
+            ly = sw[k] * 0.5 * wd
+            wx = bx + c * lx - s * ly
+            wy = by + s * lx + c * ly
+            corners[b, k, 0] = wx
+            corners[b, k, 1] = wy
+            corners[b, k, 2] = bz
+            corners[b, k + 4, 0] = wx
+            corners[b, k + 4, 1] = wy
+            corners[b, k + 4, 2] = bz + ht
+        for q in range(6):
+            f = BOX_NORMALS[q, 0]
+            rr = BOX_NORMALS[q, 1]
+            normals[b, q, 0] = c * f - s * rr
+            normals[b, q, 1] = s * f + c * rr
+            normals[b, q, 2] = BOX_NORMALS[q, 2]
+    return corners, normals
+
+
+@njit(cache=True, inline="always")
+def _to_cam(wx, wy, wz, px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    dx = wx - px
+    dy = wy - py
+    dz = wz - pz
+    return (r00 * dx + r10 * dy + r20 * dz,
+            r01 * dx + r11 * dy + r21 * dz,
+            r02 * dx + r12 * dy + r22 * dz)
+
+
+@njit(cache=True)
+def _volume_occluded(xa, xb, ya, yb, za, zb, px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22,
+                     fx, fy, cx, cy, width, height, near, tol, wbuf, tile_minw, tile_dirty):
+    """True if the axis-aligned world box [xa,xb]x[ya,yb]x[za,zb] is hidden or off-screen."""
+    umin = vmin = np.inf
+    umax = vmax = -np.inf
+    wmax = 0.0
+    for k in range(8):
+        wx = xa if (k & 1) == 0 else xb
+        wy = ya if (k & 2) == 0 else yb
+        wz = za if (k & 4) == 0 else zb
+        x, y, z = _to_cam(wx, wy, wz, px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
+        if x < near:
+            return False  # reaches the near plane: cannot bound its projection
+        iw = 1.0 / x
+        u = cx + fx * y * iw
+        v = cy - fy * z * iw
+        umin = min(umin, u)
+        umax = max(umax, u)
+        vmin = min(vmin, v)
+        vmax = max(vmax, v)
+        wmax = max(wmax, iw)
+    j0, j1 = _pixel_range(vmin, vmax, height)
+    i0, i1 = _pixel_range(umin, umax, width)
+    if j0 > j1 or i0 > i1:
+        return True
+    return _occluded(i0, i1, j0, j1, wmax * (1.0 + tol), tile_minw, tile_dirty, wbuf, width, height)
+
+
+@njit(cache=True)
+def render_views(
+    fv, fn, falb, fsem, flay,
+    grid_x0, grid_y0, cell, nx_cells, ny_cells, cell_start, cell_mid, cell_items, cell_bounds,
+    stamp, stamp_base,
+    boxes, box_sem, box_alb,
+    cams, width, height, fx, fy, cx, cy,
+    light, view_range, near, decal_tol, occlusion,
+    out_bgra32, out_depth, out_sem,
+    wbuf, kbuf, tile_minw, tile_dirty, tri_pk, tri_sem,
+):
+    """Render C cameras (same resolution and intrinsics) of a mesh + boxes.
+
+    Args:
+        fv: (F, 3, 3) float64 face vertices, world [m].
+        fn: (F, 3) float64 unit face normals (any sign).
+        falb: (F, 3) float32 albedo RGB 0..255.
+        fsem, flay: (F,) uint8 semantic tag and decal layer (<= 127).
+        grid_x0, grid_y0, cell: grid origin and cell size [m]; nx_cells,
+            ny_cells: grid shape; cell index = iy*nx + ix; cell c lists the
+            int32 face ids cell_items[cell_start[c]:cell_mid[c]] (faces wider
+            than a cell, tested one by one) then
+            cell_items[cell_mid[c]:cell_start[c+1]] (small faces, skipped
+            together when the cell_bounds[c] volume is hidden);
+            cell_bounds: (nx*ny, 6) x0, x1, y0, y1, z0, z1 [m] of the union of
+            each cell's small faces.
+        stamp: (F,) int32 scratch; stamp_base: first stamp value to use
+            (the caller advances it by C after the call).
+        boxes: (N, 7) float64 [cx, cy, z0, length, width, height, yaw];
+            box_sem: (N,) uint8; box_alb: (N, 3) float32 0..255.
+        cams: (C, 12) float64: world position (3) then the world-from-camera
+            rotation, row-major (9); camera axes x forward, y right, z up.
+        width, height: image size [px]; fx, fy, cx, cy: intrinsics [px].
+        light: packed :class:`~envs.sensors.lighting.Lighting`.
+        view_range: culling radius [m]; near: near plane [m];
+        decal_tol: relative w tolerance inside which decal layers decide.
+        occlusion: enable the tile occlusion culling (False only to verify it).
+        out_bgra32: (C, H, W) uint32 view of the (C, H, W, 4) BGRA output;
+        out_depth: (C, H, W) float32 [m]; out_sem: (C, H, W) uint8 (outputs).
+        wbuf (H, W) float32, kbuf (H, W) int32, tile_minw (TH, TW) float32,
+        tile_dirty (TH, TW) uint8, tri_pk (F + 12 N,) uint32 and tri_sem
+        (F + 12 N,) uint8: scratch.
+    """
+    n_faces = fv.shape[0]
+    n_boxes = boxes.shape[0]
+    n_cams = cams.shape[0]
+    corners, bnorm = box_geometry(boxes)
+    inv_far = np.float32(1.0 / FAR_PLANE)
+    fog_d = light[14]
+    fog_m = light[15]
+    hz_r, hz_g, hz_b = light[11], light[12], light[13]
+    # sky gradient lookup (horizon -> zenith), packed BGRA
+    n_lut = 64
+    sky_lut = np.empty(n_lut, np.uint32)
+    for k in range(n_lut):
+        t = k / (n_lut - 1.0)
+        t = t * (2.0 - t)
+        sr = np.uint32(hz_r + (light[8] - hz_r) * t + 0.5)
+        sg = np.uint32(hz_g + (light[9] - hz_g) * t + 0.5)
+        sb = np.uint32(hz_b + (light[10] - hz_b) * t + 0.5)
+        sky_lut[k] = sb | (sg << np.uint32(8)) | (sr << np.uint32(16)) | np.uint32(0xFF000000)
+    for b in range(n_boxes):
+        for k in range(12):
+            tri_sem[n_faces + 12 * b + k] = box_sem[b]
+    rc = cell * 0.7071067811865476
+    max_cells = (int(2.0 * view_range / cell) + 3) ** 2
+    cell_ids = np.empty(max_cells, np.int64)
+    cell_dist = np.empty(max_cells, np.float64)
+    for c in range(n_cams):
+        px, py, pz = cams[c, 0], cams[c, 1], cams[c, 2]
+        r00, r01, r02 = cams[c, 3], cams[c, 4], cams[c, 5]
+        r10, r11, r12 = cams[c, 6], cams[c, 7], cams[c, 8]
+        r20, r21, r22 = cams[c, 9], cams[c, 10], cams[c, 11]
+        cur = stamp_base + c
+        wbuf[:, :] = inv_far
+        kbuf[:, :] = -1
+        tile_minw[:, :] = inv_far
+        tile_dirty[:, :] = 0
+        # horizontal wedge of the frustum (xy projection of the corner rays)
+        fh = math.sqrt(r00 * r00 + r10 * r10)
+        use_wedge = fh > 1e-6
+        half = 0.0
+        fdx = 0.0
+        fdy = 0.0
+        if use_wedge:
+            fdx = r00 / fh
+            fdy = r10 / fh
+            for corner in range(4):
+                a = (cx if corner < 2 else -cx) / fx
+                b = (cy if corner % 2 == 0 else -cy) / fy
+                rx = r00 + r01 * a + r02 * b
+                ry = r10 + r11 * a + r12 * b
+                dot = rx * fdx + ry * fdy
+                if dot <= 1e-6:
+                    use_wedge = False
+                    break
+                ang = abs(math.atan2(fdx * ry - fdy * rx, dot))
+                if ang > half:
+                    half = ang
+            half += 0.02
+        # dynamic boxes first (near occluders), back faces culled
+        for bi in range(n_boxes):
+            bdx = boxes[bi, 0] - px
+            bdy = boxes[bi, 1] - py
+            br = 0.5 * math.sqrt(boxes[bi, 3] ** 2 + boxes[bi, 4] ** 2)
+            dist = math.sqrt(bdx * bdx + bdy * bdy)
+            if dist > view_range + br:
+                continue
+            if use_wedge and dist > br:
+                lim = half + math.asin(br / dist)
+                if lim < math.pi and (bdx * fdx + bdy * fdy) < dist * math.cos(lim):
+                    continue
+            for q in range(6):
+                if q == 5 and boxes[bi, 2] < 0.05:
+                    continue  # bottom on the ground: never visible
+                nwx, nwy, nwz = bnorm[bi, q, 0], bnorm[bi, q, 1], bnorm[bi, q, 2]
+                ka = BOX_QUADS[q, 0]
+                if (nwx * (px - corners[bi, ka, 0]) + nwy * (py - corners[bi, ka, 1])
+                        + nwz * (pz - corners[bi, ka, 2])) <= 0.0:
+                    continue
+                pk = _shade(nwx, nwy, nwz, corners[bi, ka, 0], corners[bi, ka, 1], corners[bi, ka, 2],
+                            px, py, pz, box_alb[bi, 0], box_alb[bi, 1], box_alb[bi, 2], light)
+                x0, y0, z0 = _to_cam(corners[bi, ka, 0], corners[bi, ka, 1], corners[bi, ka, 2],
+                                     px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
+                for t in range(2):
+                    tid = n_faces + 12 * bi + 2 * q + t
+                    kb = BOX_QUADS[q, 1 + t]
+                    kc = BOX_QUADS[q, 2 + t]
+                    x1, y1, z1 = _to_cam(corners[bi, kb, 0], corners[bi, kb, 1], corners[bi, kb, 2],
+                                         px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
+                    x2, y2, z2 = _to_cam(corners[bi, kc, 0], corners[bi, kc, 1], corners[bi, kc, 2],
+                                         px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
+                    tri_pk[tid] = pk
+                    _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, tid, 0,
+                               fx, fy, cx, cy, width, height, near, decal_tol,
+                               wbuf, kbuf, tile_minw, tile_dirty, occlusion)
+        # static mesh: cells in range and wedge, front to back
+        ix0 = max(0, int(math.floor((px - view_range - grid_x0) / cell)))
+        ix1 = min(nx_cells - 1, int(math.floor((px + view_range - grid_x0) / cell)))
+        iy0 = max(0, int(math.floor((py - view_range - grid_y0) / cell)))
+        iy1 = min(ny_cells - 1, int(math.floor((py + view_range - grid_y0) / cell)))
+        n_sel = 0
+        for iy in range(iy0, iy1 + 1):
+            ccy = grid_y0 + (iy + 0.5) * cell - py
+            for ix in range(ix0, ix1 + 1):
+                cidx = iy * nx_cells + ix
+                if cell_start[cidx] == cell_start[cidx + 1]:
+                    continue
+                ccx = grid_x0 + (ix + 0.5) * cell - px
+                dist = math.sqrt(ccx * ccx + ccy * ccy)
+                if dist > view_range + rc:
+                    continue
+                if use_wedge and dist > rc:
+                    lim = half + math.asin(rc / dist)
+                    if lim < math.pi and (ccx * fdx + ccy * fdy) < dist * math.cos(lim):
+                        continue
+                if n_sel < max_cells:
+                    cell_ids[n_sel] = cidx
+                    cell_dist[n_sel] = dist
+                    n_sel += 1
+        order = np.argsort(cell_dist[:n_sel])
+        for oi in range(n_sel):
+            cidx = cell_ids[order[oi]]
+            it0 = cell_start[cidx]
+            it1 = cell_start[cidx + 1]
+            # big faces always; small ones unless the volume of their union is hidden
+            if occlusion and cell_mid[cidx] < it1 and _volume_occluded(
+                    cell_bounds[cidx, 0], cell_bounds[cidx, 1], cell_bounds[cidx, 2],
+                    cell_bounds[cidx, 3], cell_bounds[cidx, 4], cell_bounds[cidx, 5],
+                    px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22,
+                    fx, fy, cx, cy, width, height, near, decal_tol, wbuf, tile_minw, tile_dirty):
+                it1 = cell_mid[cidx]
+            for it in range(it0, it1):
+                f = cell_items[it]
+                if stamp[f] == cur:
+                    continue
+                stamp[f] = cur
+                x0, y0, z0 = _to_cam(fv[f, 0, 0], fv[f, 0, 1], fv[f, 0, 2],
+                                     px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
+                x1, y1, z1 = _to_cam(fv[f, 1, 0], fv[f, 1, 1], fv[f, 1, 2],
+                                     px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
+                x2, y2, z2 = _to_cam(fv[f, 2, 0], fv[f, 2, 1], fv[f, 2, 2],
+                                     px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
+                lay = np.int32(flay[f])
+                if _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, f | (lay << 24), lay,
+                              fx, fy, cx, cy, width, height, near, decal_tol,
+                              wbuf, kbuf, tile_minw, tile_dirty, occlusion):
+                    tri_pk[f] = _shade(fn[f, 0], fn[f, 1], fn[f, 2], fv[f, 0, 0], fv[f, 0, 1], fv[f, 0, 2],
+                                       px, py, pz, falb[f, 0], falb[f, 1], falb[f, 2], light)
+                    tri_sem[f] = fsem[f]
+        # resolve: colour / sky, depth, semantics
+        for j in range(height):
+            bq = -(j + 0.5 - cy) / fy
+            rowz = r20 + r22 * bq
+            row_norm = 1.6 / math.sqrt(1.0 + bq * bq)
+            for i in range(width):
+                key = kbuf[j, i]
+                if key < 0:
+                    e = (rowz + r21 * ((i + 0.5 - cx) / fx)) * row_norm
+                    k = int(min(1.0, max(0.0, e)) * (n_lut - 1) + 0.5)
+                    out_bgra32[c, j, i] = sky_lut[k]
+                    out_depth[c, j, i] = FAR_PLANE
+                    out_sem[c, j, i] = SKY_TAG
+                else:
+                    tid = key & 0xFFFFFF
+                    d = np.float32(1.0) / wbuf[j, i]
+                    pk = tri_pk[tid]
+                    if fog_d > 0.0:
+                        fg = fog_m * d / (d + fog_d)
+                        cb = np.float64(pk & np.uint32(255))
+                        cg = np.float64((pk >> np.uint32(8)) & np.uint32(255))
+                        cr = np.float64((pk >> np.uint32(16)) & np.uint32(255))
+                        cb += (hz_b - cb) * fg
+                        cg += (hz_g - cg) * fg
+                        cr += (hz_r - cr) * fg
+                        pk = (np.uint32(cb + 0.5) | (np.uint32(cg + 0.5) << np.uint32(8))
+                              | (np.uint32(cr + 0.5) << np.uint32(16)) | np.uint32(0xFF000000))
+                    out_bgra32[c, j, i] = pk
+                    out_depth[c, j, i] = min(d, np.float32(FAR_PLANE))
+                    out_sem[c, j, i] = tri_sem[tid]

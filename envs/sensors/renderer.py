@@ -1,0 +1,301 @@
+"""Camera rendering over a prepared static scene plus per-frame boxes.
+
+Typical use::
+
+    scene = PreparedScene(town.mesh)                 # once per town (grid bucketing)
+    cams = CameraRenderer(scene, 320, 160, 60.0)     # once per resolution/fov
+    out = cams.render_mounts(ego, mounts, boxes, lighting)
+    out.bgra[k], out.depth[k], out.semantic[k]       # camera k, aligned pixel for pixel
+
+Not thread-safe: a :class:`PreparedScene` and a :class:`CameraRenderer` hold
+scratch buffers; use one per worker process.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol, Sequence
+
+import numpy as np
+
+from envs.sensors.lighting import DEFAULT_LIGHTING, Lighting
+from envs.sensors.raster import FAR_PLANE, MAX_LAYER, MAX_TRIANGLES, TILE_SHIFT, render_views
+from envs.sensors.transforms import Mount, pinhole_intrinsics, sensor_world_pose
+from envs.world.geometry import BoxSet, Mesh
+
+__all__ = ["PreparedScene", "CameraRenderer", "RenderOutput", "Pose", "FAR_PLANE"]
+
+
+class Pose(Protocol):
+    """Anything with a vehicle pose: x, y, z [m], yaw [rad] (pitch, roll [rad] optional)."""
+
+    x: float
+    y: float
+    z: float
+    yaw: float
+
+
+class PreparedScene:
+    """A static :class:`Mesh` made ready for the rasteriser (built once per town).
+
+    Faces are gathered into contiguous float64 vertex triples, reordered by
+    grid cell for memory locality, given unit normals, and bucketed into a 2D
+    grid of ``cell_size`` metres: a face is listed in every cell its xy
+    bounding box overlaps.
+
+    Args:
+        mesh: the static world (world frame, metres).
+        cell_size: grid cell edge [m]; 10–25 m suits towns.
+    """
+
+    def __init__(self, mesh: Mesh, cell_size: float = 16.0) -> None:
+        if cell_size <= 0:
+            raise ValueError(f"cell_size must be > 0, got {cell_size}")
+        self.mesh = mesh
+        self.cell_size = float(cell_size)
+        fv = np.asarray(mesh.vertices, np.float64)[np.asarray(mesh.faces, np.int64)]  # (F, 3, 3)
+        n = fv.shape[0]
+        if n:
+            lo = fv[:, :, :2].min(axis=1)
+            hi = fv[:, :, :2].max(axis=1)
+            self.grid_x0 = float(lo[:, 0].min()) - 1.0
+            self.grid_y0 = float(lo[:, 1].min()) - 1.0
+            gx1 = float(hi[:, 0].max()) + 1.0
+            gy1 = float(hi[:, 1].max()) + 1.0
+        else:
+            lo = hi = np.zeros((0, 2))
+            self.grid_x0 = self.grid_y0 = 0.0
+            gx1 = gy1 = 1.0
+        self.nx = max(1, int(np.ceil((gx1 - self.grid_x0) / cell_size)))
+        self.ny = max(1, int(np.ceil((gy1 - self.grid_y0) / cell_size)))
+        # reorder faces by the cell of their centroid (locality of the per-cell lists)
+        cen = fv.mean(axis=1) if n else np.zeros((0, 3))
+        hx = np.clip(((cen[:, 0] - self.grid_x0) // cell_size).astype(np.int64), 0, self.nx - 1)
+        hy = np.clip(((cen[:, 1] - self.grid_y0) // cell_size).astype(np.int64), 0, self.ny - 1)
+        order = np.argsort(hy * self.nx + hx, kind="stable")
+        self.face_order = order  # prepared face k is mesh face order[k]
+        fv = np.ascontiguousarray(fv[order])
+        lo, hi = lo[order], hi[order]
+        self.fv = fv
+        nrm = np.cross(fv[:, 1] - fv[:, 0], fv[:, 2] - fv[:, 0]) if n else np.zeros((0, 3))
+        length = np.linalg.norm(nrm, axis=1, keepdims=True) if n else np.zeros((0, 1))
+        self.fn = np.ascontiguousarray(np.where(length > 0, nrm / np.maximum(length, 1e-30), 0.0))
+        self.falb = np.ascontiguousarray(np.asarray(mesh.color, np.float32)[order])
+        self.fsem = np.ascontiguousarray(np.asarray(mesh.semantic, np.uint8)[order])
+        self.flay = np.ascontiguousarray(np.asarray(mesh.layer, np.uint8)[order])
+        if n and int(self.flay.max()) > MAX_LAYER:
+            raise ValueError(f"decal layers must be <= {MAX_LAYER}, got {int(self.flay.max())}")
+        if n >= MAX_TRIANGLES // 2:
+            raise ValueError(f"{n} faces: the rasteriser handles fewer than {MAX_TRIANGLES // 2}")
+        # faces wider than a cell are "big": listed first in each cell and always tested one by one;
+        # the "small" rest of a cell is skipped as a group when the bounds of their union are hidden
+        big = (hi - lo).max(axis=1) > cell_size if n else np.zeros(0, bool)
+        self.cell_start, self.cell_mid, self.cell_items = self._bucket(lo, hi, big)
+        # bounds (x0, x1, y0, y1, z0, z1) [m] of the union of each cell's small faces
+        n_cells = self.nx * self.ny
+        self.cell_bounds = np.zeros((n_cells, 6), np.float64)
+        self.cell_bounds[:, 0::2] = np.inf
+        self.cell_bounds[:, 1::2] = -np.inf
+        total = self.cell_items.size
+        if total:
+            item_cell = np.repeat(np.arange(n_cells), np.diff(self.cell_start))
+            small = np.arange(total) >= self.cell_mid[item_cell]
+            if small.any():
+                cells_small = item_cell[small]
+                faces_small = self.cell_items[small]
+                runs = np.flatnonzero(np.r_[True, cells_small[1:] != cells_small[:-1]])
+                owners = cells_small[runs]
+                fmin = fv.min(axis=1)[faces_small]
+                fmax = fv.max(axis=1)[faces_small]
+                for k in range(3):
+                    self.cell_bounds[owners, 2 * k] = np.minimum.reduceat(fmin[:, k], runs)
+                    self.cell_bounds[owners, 2 * k + 1] = np.maximum.reduceat(fmax[:, k], runs)
+        self._stamp = np.zeros(max(n, 1), np.int32)
+        self._next_stamp = 1
+
+    def _bucket(self, lo: np.ndarray, hi: np.ndarray, big: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """CSR lists of the faces overlapping each cell: big faces first, then small ones.
+
+        Returns (start (n_cells+1,), mid (n_cells,), items): cell c lists
+        items[start[c]:mid[c]] (big) then items[mid[c]:start[c+1]] (small).
+        """
+        cs = self.cell_size
+        n_cells = self.nx * self.ny
+        ix0 = np.clip(((lo[:, 0] - self.grid_x0) // cs).astype(np.int64), 0, self.nx - 1)
+        ix1 = np.clip(((hi[:, 0] - self.grid_x0) // cs).astype(np.int64), 0, self.nx - 1)
+        iy0 = np.clip(((lo[:, 1] - self.grid_y0) // cs).astype(np.int64), 0, self.ny - 1)
+        iy1 = np.clip(((hi[:, 1] - self.grid_y0) // cs).astype(np.int64), 0, self.ny - 1)
+        wx = ix1 - ix0 + 1
+        counts = wx * (iy1 - iy0 + 1)
+        total = int(counts.sum())
+        face = np.repeat(np.arange(lo.shape[0], dtype=np.int64), counts)
+        first = np.repeat(np.cumsum(counts) - counts, counts)
+        k = np.arange(total, dtype=np.int64) - first
+        wxr = np.repeat(wx, counts)
+        cell = (np.repeat(iy0, counts) + k // wxr) * self.nx + np.repeat(ix0, counts) + k % wxr
+        small = ~big[face]
+        srt = np.lexsort((face, small, cell))  # by cell, then big before small, then face order
+        items = face[srt].astype(np.int32)
+        start = np.zeros(n_cells + 1, np.int64)
+        np.cumsum(np.bincount(cell, minlength=n_cells), out=start[1:])
+        mid = start[:-1] + np.bincount(cell[~small], minlength=n_cells)
+        return start, mid.astype(np.int64), items
+
+    @property
+    def n_faces(self) -> int:
+        """Number of static faces."""
+        return int(self.fv.shape[0])
+
+    def take_stamps(self, n: int) -> int:
+        """Reserve ``n`` consecutive de-duplication stamps; returns the first."""
+        if self._next_stamp + n >= 2**31 - 1:
+            self._stamp[:] = 0
+            self._next_stamp = 1
+        first = self._next_stamp
+        self._next_stamp += n
+        return first
+
+
+@dataclass(frozen=True)
+class RenderOutput:
+    """Images of C cameras from one pass, aligned pixel for pixel.
+
+    Attributes:
+        bgra: (C, H, W, 4) uint8 colour, CARLA ``sensor.camera.rgb`` layout (BGRA).
+        depth: (C, H, W) float32 planar depth along the camera axis [m];
+            1000 m for sky / nothing hit.
+        semantic: (C, H, W) uint8 CARLA tags (13 = sky).
+    """
+
+    bgra: np.ndarray
+    depth: np.ndarray
+    semantic: np.ndarray
+
+    def rgb(self, k: int) -> np.ndarray:
+        """(H, W, 3) RGB uint8 of camera k (a copy)."""
+        return self.bgra[k, :, :, 2::-1].copy()
+
+
+def pack_boxes(boxes: BoxSet | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(N, 7) float64 [cx, cy, z0, length, width, height, yaw], (N,) uint8 tags, (N, 3) float32 colours."""
+    if boxes is None or len(boxes) == 0:
+        return np.zeros((0, 7)), np.zeros(0, np.uint8), np.zeros((0, 3), np.float32)
+    c = np.asarray(boxes.center, np.float64).reshape(-1, 2)
+    packed = np.column_stack([c[:, 0], c[:, 1], boxes.z0, boxes.length, boxes.width, boxes.height, boxes.yaw])
+    return (np.ascontiguousarray(packed, np.float64), np.ascontiguousarray(boxes.semantic, np.uint8),
+            np.ascontiguousarray(boxes.color, np.float32).reshape(-1, 3))
+
+
+class CameraRenderer:
+    """Renders any number of pinhole cameras of one resolution and fov in one njit call.
+
+    Args:
+        scene: the prepared static world.
+        width, height: image size [px], 1..4096.
+        fov: horizontal field of view [deg], in (0, 180).
+        view_range: faces and boxes farther than this (xy distance from the
+            camera to their grid cell / bounding circle) are not drawn [m].
+        near: near clipping plane [m].
+        decal_tolerance: relative inverse-depth tolerance within which a
+            higher decal layer wins over a coplanar lower one.
+        occlusion_culling: skip cells and faces hidden behind what is already
+            drawn (conservative: the images are identical either way).
+    """
+
+    def __init__(
+        self,
+        scene: PreparedScene,
+        width: int,
+        height: int,
+        fov: float,
+        view_range: float = 150.0,
+        near: float = 0.1,
+        decal_tolerance: float = 1e-4,
+        occlusion_culling: bool = True,
+    ) -> None:
+        if not (1 <= width <= 4096 and 1 <= height <= 4096):
+            raise ValueError(f"resolution {width}x{height} outside 1..4096")
+        if not 0.0 < fov < 180.0:
+            raise ValueError(f"fov {fov} outside (0, 180)")
+        self.scene = scene
+        self.width, self.height, self.fov = int(width), int(height), float(fov)
+        self.fx, self.fy, self.cx, self.cy = pinhole_intrinsics(self.width, self.height, self.fov)
+        self.view_range = float(view_range)
+        self.near = float(near)
+        self.decal_tolerance = float(decal_tolerance)
+        self.occlusion_culling = bool(occlusion_culling)
+        self._wbuf = np.empty((self.height, self.width), np.float32)
+        self._kbuf = np.empty((self.height, self.width), np.int32)
+        tiles = ((self.height + (1 << TILE_SHIFT) - 1) >> TILE_SHIFT, (self.width + (1 << TILE_SHIFT) - 1) >> TILE_SHIFT)
+        self._tile_minw = np.empty(tiles, np.float32)
+        self._tile_dirty = np.empty(tiles, np.uint8)
+        self._alloc_tri(scene.n_faces + 12 * 256)
+
+    def _alloc_tri(self, n: int) -> None:
+        self._tri_pk = np.zeros(n, np.uint32)
+        self._tri_sem = np.zeros(n, np.uint8)
+
+    @property
+    def intrinsics(self) -> np.ndarray:
+        """(3, 3) camera matrix K [px] (u right, v down)."""
+        return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
+
+    def render(
+        self,
+        positions: np.ndarray,
+        rotations: np.ndarray,
+        boxes: BoxSet | None = None,
+        lighting: Lighting | None = None,
+    ) -> RenderOutput:
+        """Render C cameras given world poses.
+
+        Args:
+            positions: (C, 3) camera centres in the world [m].
+            rotations: (C, 3, 3) world-from-camera rotations (columns: camera
+                forward, right, up in world coordinates).
+            boxes: the dynamic boxes of this frame (vehicles, walkers, lamps).
+            lighting: frame lighting (default :data:`DEFAULT_LIGHTING`).
+        """
+        positions = np.asarray(positions, np.float64).reshape(-1, 3)
+        rotations = np.asarray(rotations, np.float64).reshape(-1, 3, 3)
+        n = positions.shape[0]
+        cams = np.ascontiguousarray(np.concatenate([positions, rotations.reshape(n, 9)], axis=1))
+        pb, bsem, balb = pack_boxes(boxes)
+        need = self.scene.n_faces + 12 * pb.shape[0]
+        if need >= MAX_TRIANGLES:
+            raise ValueError(f"too many boxes: {pb.shape[0]}")
+        if self._tri_pk.shape[0] < need:
+            self._alloc_tri(need + 12 * 256)
+        light = (lighting or DEFAULT_LIGHTING).packed()
+        h, w = self.height, self.width
+        bgra = np.empty((n, h, w, 4), np.uint8)
+        depth = np.empty((n, h, w), np.float32)
+        sem = np.empty((n, h, w), np.uint8)
+        s = self.scene
+        base = s.take_stamps(n)
+        render_views(
+            s.fv, s.fn, s.falb, s.fsem, s.flay,
+            s.grid_x0, s.grid_y0, s.cell_size, s.nx, s.ny, s.cell_start, s.cell_mid, s.cell_items, s.cell_bounds,
+            s._stamp, base,
+            pb, bsem, balb,
+            cams, w, h, self.fx, self.fy, self.cx, self.cy,
+            light, self.view_range, self.near, self.decal_tolerance, self.occlusion_culling,
+            bgra.view(np.uint32).reshape(n, h, w), depth, sem,
+            self._wbuf, self._kbuf, self._tile_minw, self._tile_dirty, self._tri_pk, self._tri_sem,
+        )
+        return RenderOutput(bgra, depth, sem)
+
+    def render_mounts(
+        self,
+        ego: Pose,
+        mounts: Sequence[Mount],
+        boxes: BoxSet | None = None,
+        lighting: Lighting | None = None,
+    ) -> RenderOutput:
+        """Render cameras mounted on a vehicle at ``ego`` (x, y, z [m], yaw [rad]).
+
+        ``ego.pitch`` / ``ego.roll`` [rad] are used when present.
+        """
+        pitch = float(getattr(ego, "pitch", 0.0))
+        roll = float(getattr(ego, "roll", 0.0))
+        poses = [sensor_world_pose(ego.x, ego.y, ego.z, ego.yaw, m, pitch, roll) for m in mounts]
+        return self.render(np.array([p for p, _ in poses]), np.array([r for _, r in poses]), boxes, lighting)

@@ -1,0 +1,167 @@
+"""The agent's sensor list, read every tick into the leaderboard ``input_data`` format.
+
+::
+
+    suite = SensorSuite(agent.sensors(), scene)           # validates; SensorSpecError if bad
+    input_data = suite.read(ego, boxes, frame, lighting)   # {id: (frame, data)}
+
+Cameras with the same mount, resolution and fov share one render pass (an
+rgb + depth + semantic triple at one mount is rendered once), and all passes
+of one resolution and fov are rendered in a single njit call.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Iterable, Mapping
+
+import numpy as np
+
+from envs.sensors.carla_format import encode_depth, encode_semantic
+from envs.sensors.kinematics import EgoKinematics, read_gnss, read_imu, read_speedometer
+from envs.sensors.lidar import LidarRenderer
+from envs.sensors.lighting import Lighting
+from envs.sensors.renderer import CameraRenderer, PreparedScene
+from envs.sensors.specs import (
+    CameraSpec,
+    GnssSpec,
+    ImuSpec,
+    LidarSpec,
+    SensorSpec,
+    SpeedometerSpec,
+    parse_sensor_specs,
+)
+from envs.sensors.transforms import Mount
+from envs.world.geometry import BoxSet
+
+__all__ = ["SensorSuite", "CameraFrame"]
+
+
+@dataclass(frozen=True)
+class CameraFrame:
+    """Raw images of one camera mount from its render pass (shared by co-located cameras).
+
+    Attributes:
+        bgra: (H, W, 4) uint8 colour, BGRA.
+        depth: (H, W) float32 planar depth [m] (1000 for sky).
+        semantic: (H, W) uint8 CARLA tags.
+    """
+
+    bgra: np.ndarray
+    depth: np.ndarray
+    semantic: np.ndarray
+
+
+class SensorSuite:
+    """Validated sensors of one agent, rendered over one town.
+
+    Args:
+        specs: leaderboard-style sensor dicts or parsed specs.
+        scene: the town's prepared static mesh.
+        view_range: camera culling radius [m].
+        near: camera near plane [m].
+        gnss_reference: (lat_ref, lon_ref) [deg] of the town's Mercator origin.
+        fps: simulation rate [Hz] (lidar sweep per tick).
+        occlusion_culling: renderer option (images identical either way).
+
+    Raises:
+        SensorSpecError: if the list is invalid.
+    """
+
+    def __init__(
+        self,
+        specs: Iterable[Mapping[str, Any] | SensorSpec],
+        scene: PreparedScene,
+        view_range: float = 150.0,
+        near: float = 0.1,
+        gnss_reference: tuple[float, float] = (0.0, 0.0),
+        fps: float = 20.0,
+        occlusion_culling: bool = True,
+    ) -> None:
+        self.specs: tuple[SensorSpec, ...] = parse_sensor_specs(specs)
+        self.scene = scene
+        self.gnss_reference = (float(gnss_reference[0]), float(gnss_reference[1]))
+        # render passes: one per distinct (mount, width, height, fov); grouped by (width, height, fov)
+        self._pass_of: dict[str, tuple[tuple[int, int, float], int]] = {}
+        groups: dict[tuple[int, int, float], list[Mount]] = {}
+        keys: dict[tuple, tuple[tuple[int, int, float], int]] = {}
+        for s in self.specs:
+            if isinstance(s, CameraSpec):
+                if s.render_key not in keys:
+                    g = (s.width, s.height, s.fov)
+                    groups.setdefault(g, []).append(s.mount)
+                    keys[s.render_key] = (g, len(groups[g]) - 1)
+                self._pass_of[s.id] = keys[s.render_key]
+        self._groups = {
+            g: (CameraRenderer(scene, g[0], g[1], g[2], view_range=view_range, near=near,
+                               occlusion_culling=occlusion_culling), mounts)
+            for g, mounts in groups.items()
+        }
+        self._lidars = {s.id: LidarRenderer(scene, s, fps=fps) for s in self.specs if isinstance(s, LidarSpec)}
+
+    @property
+    def n_render_passes(self) -> int:
+        """Distinct camera mounts/intrinsics rendered per tick."""
+        return sum(len(m) for _, m in self._groups.values())
+
+    @property
+    def camera_ids(self) -> list[str]:
+        return [s.id for s in self.specs if isinstance(s, CameraSpec)]
+
+    def render_cameras(self, ego: EgoKinematics, boxes: BoxSet | None = None,
+                       lighting: Lighting | None = None) -> dict[str, CameraFrame]:
+        """Raw images of every camera id (co-located cameras share the same arrays)."""
+        outputs = {g: r.render_mounts(ego, mounts, boxes, lighting) for g, (r, mounts) in self._groups.items()}
+        frames: dict[str, CameraFrame] = {}
+        cache: dict[tuple, CameraFrame] = {}
+        for cid, (g, k) in self._pass_of.items():
+            if (g, k) not in cache:
+                o = outputs[g]
+                cache[(g, k)] = CameraFrame(o.bgra[k], o.depth[k], o.semantic[k])
+            frames[cid] = cache[(g, k)]
+        return frames
+
+    def read_with_frames(
+        self, ego: EgoKinematics, boxes: BoxSet | None, frame: int, lighting: Lighting | None = None
+    ) -> tuple[dict[str, tuple[int, Any]], dict[str, CameraFrame]]:
+        """:meth:`read` plus the raw camera frames (float depth, tags) it was built from."""
+        frames = self.render_cameras(ego, boxes, lighting) if self._groups else {}
+        data: dict[str, tuple[int, Any]] = {}
+        rgb_given: set[int] = set()
+        for s in self.specs:
+            if isinstance(s, CameraSpec):
+                f = frames[s.id]
+                if s.kind == "rgb":
+                    img = f.bgra if id(f.bgra) not in rgb_given else f.bgra.copy()
+                    rgb_given.add(id(f.bgra))
+                elif s.kind == "depth":
+                    img = encode_depth(f.depth)
+                else:
+                    img = encode_semantic(f.semantic)
+                data[s.id] = (frame, img)
+            elif isinstance(s, LidarSpec):
+                data[s.id] = (frame, self._lidars[s.id].read(ego, boxes, frame, lighting))
+            elif isinstance(s, GnssSpec):
+                data[s.id] = (frame, read_gnss(ego, s.mount, *self.gnss_reference))
+            elif isinstance(s, ImuSpec):
+                data[s.id] = (frame, read_imu(ego, s.mount))
+            elif isinstance(s, SpeedometerSpec):
+                data[s.id] = (frame, read_speedometer(ego))
+        return data, frames
+
+    def read(
+        self, ego: EgoKinematics, boxes: BoxSet | None, frame: int, lighting: Lighting | None = None
+    ) -> dict[str, tuple[int, Any]]:
+        """One tick of sensor data, ``{sensor id: (frame, data)}`` as the leaderboard hands to ``run_step``.
+
+        Cameras give (H, W, 4) uint8 BGRA (rgb; depth encoded; tag in red),
+        lidar (N, 4) float32, gnss float64 [lat, lon, alt], imu float64
+        [ax, ay, az, gx, gy, gz, compass], speedometer {'speed': m/s}.
+
+        Args:
+            ego: the ego state (pose for cameras, kinematics for imu/speed).
+            boxes: this frame's dynamic boxes (leave the ego out unless its
+                body should be visible).
+            frame: the simulation frame number carried in each tuple.
+            lighting: per-route lighting (default lighting if None).
+        """
+        return self.read_with_frames(ego, boxes, frame, lighting)[0]

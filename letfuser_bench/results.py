@@ -1,0 +1,559 @@
+"""The results file: the leaderboard's "checkpoint" JSON, written atomically, resumable.
+
+Layout (``/work/shared/specs/leaderboard.md``)::
+
+    {"_checkpoint": {"global_record": {...}, "progress": [next_index, total], "records": [...]},
+     "entry_status": "...", "eligible": bool, "sensors": [...], "labels": [...], "values": [...],
+     "_letfuser_bench": {"format_version": 1, "identity": {...}}}
+
+The leaderboard keys are exactly the leaderboard's. ``_letfuser_bench`` is an
+extra top-level key that says which run made the file (route set and the
+sha256 of its file, scenario, agent, seed, repetitions, rule set, sensor
+track), so that resuming with another run is refused instead of mixing
+results.
+
+Semantics:
+
+* Records are keyed by ``index`` (route × repetition, 0..total-1): adding a
+  record with an index that exists replaces it, so nothing is recorded twice.
+* ``progress[0]`` is the first index still to run. A route whose record says
+  ``"Failed - Simulation crashed"`` or ``"Failed - Agent's sensors were
+  invalid"`` stops the evaluation and stays pending, so a resumed run runs it
+  again (as the leaderboard, which does not advance its progress then); a
+  route that was in progress when the process died has no record and is
+  pending too.
+* Every change is written at once, atomically: a temporary file in the same
+  directory, ``fsync``, ``os.replace``. A kill at any moment leaves either the
+  old file or the new one.
+* The global record, ``labels`` and ``values`` are recomputed on every write.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import tempfile
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+from typing import Any
+
+from letfuser_bench.scoring.rules import get_ruleset
+from letfuser_bench.scoring.statistics import (
+    ENTRY_CRASHED,
+    ENTRY_REJECTED,
+    ENTRY_STARTED,
+    ENTRY_STATUSES,
+    INFRACTION_KEYS,
+    ROUTE_STATUSES,
+    STATUS_PERFECT,
+    Failure,
+    build_global_record,
+    final_entry_status,
+    global_labels_values,
+)
+
+__all__ = [
+    "FORMAT_VERSION",
+    "META_KEY",
+    "RERUN_STATUSES",
+    "ResultsFileError",
+    "ResultsMismatchError",
+    "RunIdentity",
+    "ResultsFile",
+    "file_sha256",
+    "atomic_write_json",
+    "render_table",
+]
+
+FORMAT_VERSION = 1
+META_KEY = "_letfuser_bench"
+
+RERUN_STATUSES: frozenset[str] = frozenset({Failure.SIMULATION_CRASHED.status, Failure.SENSORS_INVALID.status})
+"""Route statuses that stop the evaluation and leave the route to run again on resume."""
+
+
+class ResultsFileError(Exception):
+    """The results file cannot be used (unreadable, not a results file, inconsistent).
+    The message names the file; the CLI prints it and exits with status 2."""
+
+
+class ResultsMismatchError(ResultsFileError):
+    """The results file was made for another run (route set, scenario, agent, ...).
+    The message names the file and every field that differs."""
+
+
+@dataclass(frozen=True)
+class RunIdentity:
+    """What makes two runs the same run, for resuming. Stored in the file."""
+
+    route_set: str
+    """Route-set name as given (e.g. ``"town05_short"``)."""
+    route_file_sha256: str
+    """sha256 hex digest of the route file's bytes (:func:`file_sha256`)."""
+    scenario: str
+    """Scenario name (e.g. ``"1WN"``, ``"1WA"``)."""
+    agent: str
+    """Canonical agent spec (``agent_loader.resolve_agent(...).spec``)."""
+    agent_config: str = ""
+    """The agent's config / weights path as given (empty if none)."""
+    seed: int = 0
+    """Run seed."""
+    repetitions: int = 1
+    """Repetitions per route."""
+    ruleset: str = "lb1"
+    """Scoring rule-set name (``scoring.rules``)."""
+    sensor_track: str = "lb1"
+    """Sensor-limit track name (``sensor_limits``)."""
+
+    def to_json(self) -> dict[str, Any]:
+        """The identity as a JSON object."""
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any], *, source: str = "results file") -> "RunIdentity":
+        """Parse a stored identity; ResultsFileError naming ``source`` if malformed."""
+        if not isinstance(data, Mapping):
+            raise ResultsFileError(f"{source}: {META_KEY}.identity is not an object")
+        names = {f.name for f in fields(cls)}
+        missing = [n for n in ("route_set", "route_file_sha256", "scenario", "agent") if n not in data]
+        if missing:
+            raise ResultsFileError(f"{source}: {META_KEY}.identity lacks {', '.join(missing)}")
+        try:
+            return cls(**{k: v for k, v in data.items() if k in names})
+        except TypeError as exc:
+            raise ResultsFileError(f"{source}: {META_KEY}.identity is malformed: {exc}") from None
+
+    def differences(self, other: "RunIdentity") -> list[str]:
+        """One ``"field: file has A, this run has B"`` line per differing field
+        (``self`` is the file's identity, ``other`` this run's)."""
+        out = []
+        for f in fields(self):
+            a, b = getattr(self, f.name), getattr(other, f.name)
+            if a != b:
+                out.append(f"{f.name}: file has {a!r}, this run has {b!r}")
+        return out
+
+
+def file_sha256(path: str | os.PathLike[str]) -> str:
+    """sha256 hex digest of a file's bytes (for ``RunIdentity.route_file_sha256``)."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as fd:
+        for chunk in iter(lambda: fd.read(1 << 20), b""):
+            digest.update(chunk)
+    return digest.hexdigest()
+
+
+def _default_mode() -> int:
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
+def atomic_write_json(path: str | os.PathLike[str], data: Any) -> None:
+    """Write ``data`` as JSON to ``path`` atomically.
+
+    The text is serialised first (``allow_nan=False``: the file is always
+    valid JSON), written to a temporary file in the same directory, flushed
+    and fsynced, then renamed over ``path`` with ``os.replace``; the directory
+    is fsynced after. On any error the temporary file is removed and ``path``
+    is left as it was.
+    """
+    target = Path(path)
+    text = json.dumps(data, indent=4, sort_keys=True, allow_nan=False) + "\n"
+    directory = target.parent if str(target.parent) else Path(".")
+    directory.mkdir(parents=True, exist_ok=True)
+    mode = target.stat().st_mode & 0o777 if target.exists() else _default_mode()
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.chmod(tmp_name, mode)
+        os.replace(tmp_name, target)
+    except BaseException:
+        try:
+            os.unlink(tmp_name)
+        except FileNotFoundError:
+            pass
+        raise
+    try:
+        dir_fd = os.open(directory, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(dir_fd)
+    except OSError:
+        pass
+    finally:
+        os.close(dir_fd)
+
+
+def _empty_results(identity: RunIdentity, total_routes: int) -> dict[str, Any]:
+    return {
+        "_checkpoint": {"global_record": {}, "progress": [0, total_routes], "records": []},
+        "entry_status": ENTRY_STARTED,
+        "eligible": False,
+        "sensors": [],
+        "labels": [],
+        "values": [],
+        META_KEY: {"format_version": FORMAT_VERSION, "identity": identity.to_json()},
+    }
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+class ResultsFile:
+    """One results file on disk and its contents in memory.
+
+    Make one with :meth:`open` (the harness's entry point), :meth:`create` or
+    :meth:`load`. Every mutating method writes the file before it returns.
+    """
+
+    def __init__(self, path: str | os.PathLike[str], data: dict[str, Any], *, resumed: bool = False) -> None:
+        self.path = Path(path)
+        self.data = data
+        self.resumed = resumed
+        """True when :meth:`open` continued an existing file."""
+        self._records: dict[int, dict[str, Any]] = {}
+        self._check_structure()
+
+    # ------------------------------------------------------------------ constructors
+
+    @classmethod
+    def create(cls, path: str | os.PathLike[str], identity: RunIdentity, total_routes: int) -> "ResultsFile":
+        """A new, empty results file for ``total_routes`` (routes × repetitions),
+        written now (an existing file at ``path`` is replaced)."""
+        if not _is_int(total_routes) or total_routes < 1:
+            raise ValueError(f"total_routes must be a positive int, got {total_routes!r}")
+        get_ruleset(identity.ruleset)  # fail early on an unknown rule set
+        results = cls(path, _empty_results(identity, total_routes))
+        results.save()
+        return results
+
+    @classmethod
+    def load(cls, path: str | os.PathLike[str]) -> "ResultsFile":
+        """Read an existing results file; ResultsFileError if it is unreadable or malformed."""
+        target = Path(path)
+        try:
+            text = target.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise ResultsFileError(f"{target}: cannot read the results file: {exc.strerror or exc}") from None
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise ResultsFileError(f"{target}: not valid JSON ({exc}); not a results file") from None
+        if not isinstance(data, dict):
+            raise ResultsFileError(f"{target}: not a results file (top level is not an object)")
+        return cls(target, data)
+
+    @classmethod
+    def open(
+        cls,
+        path: str | os.PathLike[str],
+        identity: RunIdentity,
+        total_routes: int,
+        *,
+        resume: bool,
+    ) -> "ResultsFile":
+        """The results file for this run.
+
+        ``resume=False``: a new file (an existing one is replaced, as the
+        leaderboard does without ``--resume``). ``resume=True``: continue the
+        file at ``path`` if there is one — its records are kept and the run
+        goes on from :meth:`pending_indices` — after checking that it was made
+        for the same run (:class:`ResultsMismatchError` otherwise); with no
+        file there, a new one is made (``resumed`` is then False).
+        """
+        target = Path(path)
+        if not resume or not target.exists():
+            return cls.create(target, identity, total_routes)
+        results = cls.load(target)
+        results._check_same_run(identity, total_routes)
+        results.resumed = True
+        results.data["entry_status"] = ENTRY_STARTED
+        results.data["eligible"] = False
+        results._refresh()
+        results.save()
+        return results
+
+    # ------------------------------------------------------------------ checks
+
+    def _check_structure(self) -> None:
+        data, where = self.data, str(self.path)
+        checkpoint = data.get("_checkpoint")
+        if not isinstance(checkpoint, dict):
+            raise ResultsFileError(f"{where}: not a results file (no '_checkpoint' object)")
+        progress = checkpoint.get("progress")
+        if not (isinstance(progress, list) and len(progress) == 2 and all(_is_int(p) for p in progress)):
+            raise ResultsFileError(f"{where}: '_checkpoint.progress' must be [next_index, total], got {progress!r}")
+        total = progress[1]
+        if total < 1 or not 0 <= progress[0] <= total:
+            raise ResultsFileError(f"{where}: '_checkpoint.progress' {progress!r} is inconsistent")
+        records = checkpoint.get("records")
+        if not isinstance(records, list):
+            raise ResultsFileError(f"{where}: '_checkpoint.records' must be a list")
+        self._records = {}
+        for position, record in enumerate(records):
+            self._check_record(record, total, f"{where}: record #{position}")
+            index = record["index"]
+            if index in self._records:
+                raise ResultsFileError(f"{where}: two records with index {index}")
+            self._records[index] = record
+        meta = data.get(META_KEY)
+        if not isinstance(meta, dict) or "identity" not in meta:
+            raise ResultsMismatchError(
+                f"{where}: has no '{META_KEY}' run identity, so it was not made by this benchmark "
+                "and cannot be resumed; pass a new results path"
+            )
+        if meta.get("format_version") != FORMAT_VERSION:
+            raise ResultsFileError(
+                f"{where}: results format version {meta.get('format_version')!r}, expected {FORMAT_VERSION}"
+            )
+        self._identity = RunIdentity.from_json(meta["identity"], source=where)
+        for key, default in (("entry_status", ENTRY_STARTED), ("eligible", False), ("sensors", []),
+                             ("labels", []), ("values", [])):
+            data.setdefault(key, default)
+        checkpoint.setdefault("global_record", {})
+
+    @staticmethod
+    def _check_record(record: Any, total: int, where: str) -> None:
+        if not isinstance(record, dict):
+            raise ResultsFileError(f"{where}: a record must be an object")
+        for key in ("index", "route_id", "status", "infractions", "scores", "meta"):
+            if key not in record:
+                raise ResultsFileError(f"{where}: record lacks '{key}'")
+        index = record["index"]
+        if not _is_int(index) or not 0 <= index < total:
+            raise ResultsFileError(f"{where}: record index {index!r} outside 0..{total - 1}")
+        if record["status"] not in ROUTE_STATUSES + (STATUS_PERFECT,):
+            raise ResultsFileError(f"{where}: unknown route status {record['status']!r}")
+        infractions = record["infractions"]
+        if not isinstance(infractions, dict) or any(
+            not isinstance(infractions.get(k, []), list) for k in INFRACTION_KEYS
+        ):
+            raise ResultsFileError(f"{where}: 'infractions' must map each key to a list of messages")
+        for key in ("score_composed", "score_route", "score_penalty"):
+            value = record["scores"].get(key) if isinstance(record["scores"], dict) else None
+            if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+                raise ResultsFileError(f"{where}: scores.{key} must be a finite number, got {value!r}")
+        for key in ("route_length", "duration_game", "duration_system"):
+            value = record["meta"].get(key) if isinstance(record["meta"], dict) else None
+            if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+                raise ResultsFileError(f"{where}: meta.{key} must be a finite number, got {value!r}")
+
+    def _check_same_run(self, identity: RunIdentity, total_routes: int) -> None:
+        diffs = self._identity.differences(identity)
+        if self.total_routes != total_routes:
+            diffs.append(f"routes × repetitions: file has {self.total_routes}, this run has {total_routes}")
+        if diffs:
+            raise ResultsMismatchError(
+                f"{self.path}: cannot resume, the results file was made for a different run "
+                f"({'; '.join(diffs)}); pass a new results path, or drop --resume to overwrite it"
+            )
+
+    # ------------------------------------------------------------------ views
+
+    @property
+    def identity(self) -> RunIdentity:
+        """The run identity stored in the file."""
+        return self._identity
+
+    @property
+    def total_routes(self) -> int:
+        """Routes × repetitions asked for (``progress[1]``)."""
+        return int(self.data["_checkpoint"]["progress"][1])
+
+    @property
+    def progress(self) -> tuple[int, int]:
+        """``(next_index, total)``: the first index still to run, and the total."""
+        p = self.data["_checkpoint"]["progress"]
+        return int(p[0]), int(p[1])
+
+    @property
+    def records(self) -> list[dict[str, Any]]:
+        """The route records, ordered by index."""
+        return [self._records[i] for i in sorted(self._records)]
+
+    def record(self, index: int) -> dict[str, Any] | None:
+        """The record with ``index``, or None if that route has none."""
+        return self._records.get(index)
+
+    def pending_indices(self) -> list[int]:
+        """Indices still to run, ascending: no record yet, or a record whose
+        status is one of :data:`RERUN_STATUSES`."""
+        return [
+            i for i in range(self.total_routes)
+            if i not in self._records or self._records[i]["status"] in RERUN_STATUSES
+        ]
+
+    @property
+    def is_complete(self) -> bool:
+        """True when every route has a final record."""
+        return not self.pending_indices()
+
+    @property
+    def entry_status(self) -> str:
+        """The top-level ``entry_status``."""
+        return str(self.data["entry_status"])
+
+    @property
+    def eligible(self) -> bool:
+        """The top-level ``eligible``."""
+        return bool(self.data["eligible"])
+
+    @property
+    def global_record(self) -> dict[str, Any]:
+        """``_checkpoint.global_record`` (recomputed on every write)."""
+        return self.data["_checkpoint"]["global_record"]
+
+    # ------------------------------------------------------------------ changes
+
+    def add_record(self, record: Mapping[str, Any], *, entry_status: str | None = None) -> None:
+        """Store a route record (from ``statistics.build_route_record``), replacing
+        any record with the same index, and write the file.
+
+        A record with a status in :data:`RERUN_STATUSES` sets the entry status
+        (``"Crashed"`` for a simulation crash, ``"Rejected"`` for invalid
+        sensors) unless ``entry_status`` says otherwise; the route stays
+        pending. ``progress[0]`` becomes the first pending index.
+        """
+        record = json.loads(json.dumps(record, allow_nan=False))  # a JSON-clean deep copy
+        self._check_record(record, self.total_routes, f"{self.path}: new record")
+        self._records[record["index"]] = record
+        if entry_status is None:
+            if record["status"] == Failure.SIMULATION_CRASHED.status:
+                entry_status = ENTRY_CRASHED
+            elif record["status"] == Failure.SENSORS_INVALID.status:
+                entry_status = ENTRY_REJECTED
+        if entry_status is not None:
+            self._set_entry_status(entry_status)
+        self._refresh()
+        self.save()
+
+    def set_sensors(self, sensors: Sequence[str]) -> None:
+        """Store the top-level ``sensors`` list (leaderboard icon names, see
+        ``sensor_limits.sensor_icons``) and write the file."""
+        self.data["sensors"] = [str(s) for s in sensors]
+        self.save()
+
+    def set_entry_status(self, entry_status: str) -> None:
+        """Set a running-state entry status (``"Started"``, ``"Rejected"``,
+        ``"Crashed"``; ``eligible`` False) and write the file."""
+        self._set_entry_status(entry_status)
+        self.save()
+
+    def _set_entry_status(self, entry_status: str) -> None:
+        if entry_status not in ENTRY_STATUSES:
+            raise ValueError(f"unknown entry status {entry_status!r}; valid: {', '.join(ENTRY_STATUSES)}")
+        self.data["entry_status"] = entry_status
+        self.data["eligible"] = False
+
+    def finish(self) -> tuple[str, bool]:
+        """End of the run: set ``entry_status`` / ``eligible`` as the
+        leaderboard does (``statistics.final_entry_status``), write, return them."""
+        self._refresh()
+        status, eligible = final_entry_status(self.records, list(self.progress), self.total_routes)
+        self.data["entry_status"] = status
+        self.data["eligible"] = eligible
+        self.save()
+        return status, eligible
+
+    def _refresh(self) -> None:
+        checkpoint = self.data["_checkpoint"]
+        checkpoint["records"] = self.records
+        pending = self.pending_indices()
+        checkpoint["progress"] = [pending[0] if pending else self.total_routes, self.total_routes]
+        ruleset = get_ruleset(self._identity.ruleset)
+        global_record = build_global_record(self.records, self.total_routes, ruleset)
+        checkpoint["global_record"] = global_record
+        labels, values = global_labels_values(global_record)
+        self.data["labels"] = labels
+        self.data["values"] = values
+
+    def save(self) -> None:
+        """Write the file atomically (:func:`atomic_write_json`)."""
+        atomic_write_json(self.path, self.data)
+
+    def render(self) -> str:
+        """The human table (:func:`render_table`)."""
+        return render_table(self.data)
+
+
+# --------------------------------------------------------------------------- table
+
+_SHORT = {
+    "collisions_pedestrian": "ped",
+    "collisions_vehicle": "veh",
+    "collisions_layout": "layout",
+    "red_light": "red",
+    "stop_infraction": "stop",
+    "outside_route_lanes": "lanes",
+    "route_dev": "dev",
+    "route_timeout": "timeout",
+    "vehicle_blocked": "blocked",
+}
+
+
+def _infraction_summary(infractions: Mapping[str, Iterable[str]]) -> str:
+    parts = []
+    for key in INFRACTION_KEYS:
+        messages = list(infractions.get(key, []))
+        if messages:
+            parts.append(f"{_SHORT[key]}×{len(messages)}")
+    return ", ".join(parts) if parts else "-"
+
+
+def _fmt_std(value: Any) -> str:
+    return "%.3f" % value if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
+
+
+def render_table(data: Mapping[str, Any]) -> str:
+    """A plain-text table of a results file's contents: one row per route ×
+    repetition (routes that never ran say so), then the global DS, RC, IP
+    with their standard deviations, infractions per km and the entry status."""
+    checkpoint = data["_checkpoint"]
+    total = int(checkpoint["progress"][1])
+    by_index = {int(r["index"]): r for r in checkpoint["records"]}
+    rows = [("#", "route", "status", "DS", "RC", "IP", "infractions")]
+    for i in range(total):
+        r = by_index.get(i)
+        if r is None:
+            rows.append((str(i), "-", "not run", "-", "-", "-", "-"))
+            continue
+        s = r["scores"]
+        rows.append((
+            str(i),
+            str(r["route_id"]),
+            str(r["status"]),
+            "%.3f" % s["score_composed"],
+            "%.3f" % s["score_route"],
+            "%.3f" % s["score_penalty"],
+            _infraction_summary(r["infractions"]),
+        ))
+    widths = [max(len(row[c]) for row in rows) for c in range(len(rows[0]))]
+    right = {0, 3, 4, 5}
+    lines = []
+    for n, row in enumerate(rows):
+        cells = [cell.rjust(widths[c]) if c in right else cell.ljust(widths[c]) for c, cell in enumerate(row)]
+        lines.append("  ".join(cells).rstrip())
+        if n == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    g = checkpoint.get("global_record") or {}
+    if g:
+        scores, std = g["scores"], g.get("scores_std_dev", {})
+        lines.append("")
+        lines.append(
+            f"{len(by_index)} of {total} routes ran.  "
+            f"DS {scores['score_composed']:.3f} ± {_fmt_std(std.get('score_composed', '-'))}   "
+            f"RC {scores['score_route']:.3f} ± {_fmt_std(std.get('score_route', '-'))}   "
+            f"IP {scores['score_penalty']:.3f} ± {_fmt_std(std.get('score_penalty', '-'))}"
+        )
+        per_km = ", ".join(f"{_SHORT[k]} {float(g['infractions'][k]):.3f}" for k in INFRACTION_KEYS)
+        lines.append(f"Infractions per km: {per_km}")
+    lines.append(f"Entry status: {data.get('entry_status', '')} (eligible: {str(bool(data.get('eligible'))).lower()})")
+    return "\n".join(lines)

@@ -1,0 +1,248 @@
+"""Penalty rule sets: every factor and threshold of the scoring, in one table.
+
+A :class:`RuleSet` is a frozen record of the numbers that the infraction
+criteria, the route statistics and the results file use. ``RULESETS`` maps a
+rule-set name to its table; :func:`get_ruleset` looks one up by name.
+
+``"lb1"`` is the CARLA leaderboard 1.0 (the rules of the LeTFuser paper), as
+written in ``/work/shared/specs/leaderboard.md`` and the leaderboard-1.0
+branch of ``carla-simulator/leaderboard`` and ``scenario_runner``. Fields that
+exist only for leaderboard 2.0 (scenario timeout, yield to emergency vehicle,
+minimum speed, the "Perfect" status, collisions ignored while standing still)
+are present with the value that disables them, so a later ``"lb2"`` is one
+more entry in ``RULESETS``, not new code paths in the criteria.
+
+Units: distances in metres [m], speeds in metres per second [m/s], times in
+simulated seconds [s], angles in degrees [deg], percentages in 0..100.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+__all__ = ["RuleSet", "LB1", "RULESETS", "get_ruleset", "DEFAULT_RULESET"]
+
+
+@dataclass(frozen=True)
+class RuleSet:
+    """One named scoring rule set. Every field is required, so each table
+    entry states every number explicitly.
+
+    Penalty factors multiply the infraction penalty (IP, 0..1) once per event.
+    ``None`` for an optional (leaderboard 2.0) factor means the rule is off.
+    """
+
+    name: str
+    """Short name used on the command line and stored in the results file."""
+    description: str
+    """One line saying where the numbers come from."""
+
+    # --- penalty factors (dimensionless, per event) -------------------------
+    penalty_collision_pedestrian: float
+    """``collisions_pedestrian``: factor per pedestrian hit (lb1: 0.50)."""
+    penalty_collision_vehicle: float
+    """``collisions_vehicle``: factor per vehicle hit, bicycles included (lb1: 0.60)."""
+    penalty_collision_layout: float
+    """``collisions_layout``: factor per hit of static layout (lb1: 0.65)."""
+    penalty_red_light: float
+    """``red_light``: factor per red light run (lb1: 0.70)."""
+    penalty_stop_sign: float
+    """``stop_infraction``: factor per stop sign run (lb1: 0.80)."""
+    outside_lanes_penalised: bool
+    """``outside_route_lanes``: if True the factor is ``1 - p/100``, p = % of
+    the driven route distance spent outside the route lanes."""
+    penalty_scenario_timeout: float | None
+    """lb2 ``scenario_timeouts`` factor (0.7); None (off) in lb1."""
+    penalty_yield_emergency_vehicle: float | None
+    """lb2 ``yield_emergency_vehicle_infractions`` factor (0.7); None in lb1."""
+    min_speed_penalty_weight: float | None
+    """lb2 minimum-speed rule: factor ``1 - w*(1 - p/100)`` per checkpoint
+    (w = 0.3, p = ego speed as % of surrounding traffic); None in lb1."""
+    min_speed_checkpoints: int
+    """lb2: number of minimum-speed checkpoints per route (4); 0 in lb1."""
+
+    # --- collisions ---------------------------------------------------------
+    collision_dedup_time_s: float
+    """The same other actor hit again within this time [s] is not counted again."""
+    collision_dedup_distance_m: float
+    """A hit within this distance [m] of the previous collision spot is not counted again."""
+    collision_min_ego_speed_mps: float
+    """Collisions while the ego is slower than this [m/s] are ignored (lb2: 0.1; lb1: 0 = never)."""
+
+    # --- red light / stop sign ----------------------------------------------
+    red_light_distance_m: float
+    """The ego must be within this distance [m] of the governing light."""
+    stop_speed_mps: float
+    """A stop counts as made when the ego drops below this speed [m/s] in the trigger area."""
+
+    # --- outside route lanes ------------------------------------------------
+    outside_lane_margin_m: float
+    """Outside when farther than ``lane_width/2 + margin`` [m] from the nearest driving-lane centre."""
+    wrong_way_heading_deg: float
+    """Driving against the lane: heading off the lane direction by more than this [deg]."""
+    wrong_way_heading_after_junction_deg: float
+    """The same limit [deg] just after leaving a junction."""
+
+    # --- route deviation ----------------------------------------------------
+    route_deviation_max_m: float
+    """Distance [m] to the nearest of the next route points that ends the route."""
+    route_deviation_min_m: float
+    """Progress made while farther than this [m] from the route is accumulated."""
+    route_deviation_max_fraction: float
+    """Accumulated off-route progress above this fraction of the route (0..1) ends it."""
+    route_deviation_window_points: int
+    """How many next dense route points the deviation test looks at."""
+
+    # --- agent blocked ------------------------------------------------------
+    blocked_time_s: float
+    """Simulated time [s] below ``blocked_speed_mps`` that ends the route."""
+    blocked_speed_mps: float
+    """Speed [m/s] under which the ego counts as standing still."""
+
+    # --- route timeout ------------------------------------------------------
+    timeout_seconds_per_metre: float
+    """Route timeout slope [s/m] (lb1: 0.8)."""
+    timeout_initial_s: float
+    """Route timeout offset [s] (lb1: 5)."""
+
+    # --- route completion ---------------------------------------------------
+    completion_window_points: int
+    """Dense route points tested per tick for being passed."""
+    completion_min_percentage: float
+    """RC [%] that must be exceeded for the route to count as completed."""
+    completion_distance_m: float
+    """... and the ego must be within this distance [m] of the last route point."""
+    densify_resolution_m: float
+    """Spacing [m] of the dense route points."""
+
+    # --- statistics ---------------------------------------------------------
+    per_km_floor_km: float
+    """Floor [km] on the total distance driven when computing infractions per km."""
+    std_dev_single_route: float | str
+    """Value written for every standard deviation when only one route was asked
+    for (n = 1, the sample deviation is undefined). leaderboard 1.0 writes the
+    string ``"NaN"``; leaderboard 2.0 writes ``0``."""
+    perfect_status: bool
+    """lb2: a completed route without infractions is ``"Perfect"`` and one with
+    infractions ``"Completed"``. lb1 (False): every completed route is ``"Completed"``."""
+
+    def __post_init__(self) -> None:
+        for name in (
+            "penalty_collision_pedestrian",
+            "penalty_collision_vehicle",
+            "penalty_collision_layout",
+            "penalty_red_light",
+            "penalty_stop_sign",
+            "penalty_scenario_timeout",
+            "penalty_yield_emergency_vehicle",
+            "min_speed_penalty_weight",
+        ):
+            value = getattr(self, name)
+            if value is not None and not (0.0 <= float(value) <= 1.0):
+                raise ValueError(f"rule set {self.name!r}: {name}={value!r} must lie in [0, 1]")
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name.endswith(("_m", "_s", "_mps", "_km", "_deg", "_points", "_metre")) and value < 0:
+                raise ValueError(f"rule set {self.name!r}: {f.name}={value!r} must not be negative")
+        if not 0.0 <= self.route_deviation_max_fraction <= 1.0:
+            raise ValueError(
+                f"rule set {self.name!r}: route_deviation_max_fraction="
+                f"{self.route_deviation_max_fraction!r} must lie in [0, 1]"
+            )
+        if self.per_km_floor_km <= 0:
+            raise ValueError(f"rule set {self.name!r}: per_km_floor_km must be positive")
+        if self.densify_resolution_m <= 0:
+            raise ValueError(f"rule set {self.name!r}: densify_resolution_m must be positive")
+
+    def route_timeout_s(self, route_length_m: float) -> int:
+        """Route timeout [s] for a route of ``route_length_m`` [m] (dense length):
+        ``int(0.8 * L + 5)`` in lb1, as leaderboard 1.0's ``_estimate_route_timeout``."""
+        if route_length_m < 0:
+            raise ValueError(f"route length must not be negative, got {route_length_m!r} m")
+        return int(self.timeout_seconds_per_metre * route_length_m + self.timeout_initial_s)
+
+    def penalty_factors(self) -> dict[str, float]:
+        """Fixed per-event factors by results-file infraction key (lb2 extras
+        included only when enabled). ``outside_route_lanes`` is not here: its
+        factor depends on the percentage, see :meth:`outside_lanes_factor`."""
+        table = {
+            "collisions_pedestrian": self.penalty_collision_pedestrian,
+            "collisions_vehicle": self.penalty_collision_vehicle,
+            "collisions_layout": self.penalty_collision_layout,
+            "red_light": self.penalty_red_light,
+            "stop_infraction": self.penalty_stop_sign,
+        }
+        if self.penalty_scenario_timeout is not None:
+            table["scenario_timeouts"] = self.penalty_scenario_timeout
+        if self.penalty_yield_emergency_vehicle is not None:
+            table["yield_emergency_vehicle_infractions"] = self.penalty_yield_emergency_vehicle
+        return table
+
+    def outside_lanes_factor(self, percentage: float) -> float:
+        """Factor for driving outside the route lanes ``percentage`` % (0..100)
+        of the driven route distance: ``1 - p/100`` (1.0 if the rule is off)."""
+        if not self.outside_lanes_penalised:
+            return 1.0
+        p = min(max(float(percentage), 0.0), 100.0)
+        return 1.0 - p / 100.0
+
+    def min_speed_factor(self, percentage: float) -> float:
+        """lb2 minimum-speed factor for a checkpoint where the ego drove at
+        ``percentage`` % of the surrounding traffic speed (1.0 when off)."""
+        if self.min_speed_penalty_weight is None:
+            return 1.0
+        p = min(max(float(percentage), 0.0), 100.0)
+        return 1.0 - self.min_speed_penalty_weight * (1.0 - p / 100.0)
+
+
+LB1 = RuleSet(
+    name="lb1",
+    description="CARLA leaderboard 1.0 (leaderboard-1.0 branch), as used by the LeTFuser paper",
+    penalty_collision_pedestrian=0.50,
+    penalty_collision_vehicle=0.60,
+    penalty_collision_layout=0.65,
+    penalty_red_light=0.70,
+    penalty_stop_sign=0.80,
+    outside_lanes_penalised=True,
+    penalty_scenario_timeout=None,
+    penalty_yield_emergency_vehicle=None,
+    min_speed_penalty_weight=None,
+    min_speed_checkpoints=0,
+    collision_dedup_time_s=5.0,
+    collision_dedup_distance_m=3.0,
+    collision_min_ego_speed_mps=0.0,
+    red_light_distance_m=15.0,
+    stop_speed_mps=0.1,
+    outside_lane_margin_m=1.3,
+    wrong_way_heading_deg=150.0,
+    wrong_way_heading_after_junction_deg=120.0,
+    route_deviation_max_m=30.0,
+    route_deviation_min_m=15.0,
+    route_deviation_max_fraction=0.30,
+    route_deviation_window_points=5,
+    blocked_time_s=180.0,
+    blocked_speed_mps=0.1,
+    timeout_seconds_per_metre=0.8,
+    timeout_initial_s=5.0,
+    completion_window_points=2,
+    completion_min_percentage=99.0,
+    completion_distance_m=10.0,
+    densify_resolution_m=1.0,
+    per_km_floor_km=0.001,
+    std_dev_single_route="NaN",
+    perfect_status=False,
+)
+
+RULESETS: dict[str, RuleSet] = {LB1.name: LB1}
+"""Every known rule set by name. Add ``"lb2"`` here (e.g. with
+``dataclasses.replace(LB1, name="lb2", ...)``) when it is implemented."""
+
+DEFAULT_RULESET = LB1.name
+
+
+def get_ruleset(name: str) -> RuleSet:
+    """The rule set called ``name``; ValueError naming the valid names otherwise."""
+    try:
+        return RULESETS[name]
+    except (KeyError, TypeError):
+        valid = ", ".join(sorted(RULESETS))
+        raise ValueError(f"unknown rule set {name!r}; valid rule sets: {valid}") from None

@@ -1,0 +1,221 @@
+"""Results file: layout, atomic writes, resume, mismatch refusal, table."""
+import json
+import os
+
+import pytest
+
+import letfuser_bench.results as results_mod
+from letfuser_bench.results import (
+    META_KEY,
+    ResultsFile,
+    ResultsFileError,
+    ResultsMismatchError,
+    RunIdentity,
+    atomic_write_json,
+    file_sha256,
+    render_table,
+)
+from letfuser_bench.scoring.statistics import InfractionEvent, InfractionType as T, build_route_record
+
+IDENTITY = RunIdentity(route_set="town05_short", route_file_sha256="ab" * 32, scenario="1WN",
+                       agent="agents.baselines:StillAgent", seed=7, repetitions=1)
+
+
+def rec(index, status="Failed - Agent got blocked", rc=10.0, events=()):
+    return build_route_record(index=index, route_id=index, status=status, route_completion=rc,
+                              events=list(events), route_length_m=100.0, duration_game_s=5.0,
+                              duration_system_s=1.0)
+
+
+def on_disk(path):
+    return json.loads(path.read_text())
+
+
+def test_create_writes_leaderboard_layout(tmp_path):
+    path = tmp_path / "sub" / "results.json"
+    rf = ResultsFile.create(path, IDENTITY, total_routes=3)
+    data = on_disk(path)
+    assert set(data) == {"_checkpoint", "entry_status", "eligible", "sensors", "labels", "values", META_KEY}
+    assert data["_checkpoint"] == {"global_record": {}, "progress": [0, 3], "records": []}
+    assert data["entry_status"] == "Started" and data["eligible"] is False
+    assert data[META_KEY]["identity"]["agent"] == "agents.baselines:StillAgent"
+    assert rf.pending_indices() == [0, 1, 2] and rf.progress == (0, 3)
+
+
+def test_add_record_advances_progress_and_recomputes_global(tmp_path):
+    path = tmp_path / "r.json"
+    rf = ResultsFile.create(path, IDENTITY, total_routes=2)
+    rf.add_record(rec(0, "Completed", 100.0, [InfractionEvent(T.COLLISION_VEHICLE, "hit")]))
+    data = on_disk(path)
+    assert data["_checkpoint"]["progress"] == [1, 2]
+    assert data["_checkpoint"]["global_record"]["scores"]["score_composed"] == pytest.approx(30.0)
+    assert data["values"][0] == "30.000" and len(data["labels"]) == 12
+    rf.add_record(rec(1))
+    assert on_disk(path)["_checkpoint"]["progress"] == [2, 2]
+    assert rf.finish() == ("Finished with agent errors", True)
+    assert on_disk(path)["entry_status"] == "Finished with agent errors"
+
+
+def test_crash_during_write_leaves_old_file_intact(tmp_path, monkeypatch):
+    path = tmp_path / "r.json"
+    rf = ResultsFile.create(path, IDENTITY, total_routes=2)
+    rf.add_record(rec(0))
+    before = path.read_bytes()
+
+    def boom(*args, **kwargs):
+        raise OSError("disk on fire")
+
+    monkeypatch.setattr(results_mod.os, "replace", boom)
+    with pytest.raises(OSError, match="disk on fire"):
+        rf.add_record(rec(1))
+    assert path.read_bytes() == before
+    assert sorted(os.listdir(tmp_path)) == ["r.json"]  # no temporary file left behind
+
+    monkeypatch.undo()
+    real_fsync = os.fsync
+    calls = []
+
+    def fsync_then_die(fd):
+        calls.append(fd)
+        raise KeyboardInterrupt  # killed mid-write, after the data went to the temp file
+
+    monkeypatch.setattr(results_mod.os, "fsync", fsync_then_die)
+    with pytest.raises(KeyboardInterrupt):
+        rf.add_record(rec(1))
+    monkeypatch.setattr(results_mod.os, "fsync", real_fsync)
+    assert calls and path.read_bytes() == before
+    assert sorted(os.listdir(tmp_path)) == ["r.json"]
+    assert ResultsFile.load(path).records == [on_disk(path)["_checkpoint"]["records"][0]]
+
+
+def test_atomic_write_refuses_nan(tmp_path):
+    path = tmp_path / "x.json"
+    atomic_write_json(path, {"a": 1})
+    with pytest.raises(ValueError):
+        atomic_write_json(path, {"a": float("nan")})
+    assert on_disk(path) == {"a": 1}
+
+
+def test_resume_continues_from_progress_and_never_duplicates(tmp_path):
+    path = tmp_path / "r.json"
+    rf = ResultsFile.create(path, IDENTITY, total_routes=3)
+    rf.add_record(rec(0))
+    # the process dies while route 1 runs: no record for it
+    resumed = ResultsFile.open(path, IDENTITY, 3, resume=True)
+    assert resumed.resumed and resumed.progress == (1, 3) and resumed.pending_indices() == [1, 2]
+    assert [r["index"] for r in resumed.records] == [0]
+    resumed.add_record(rec(1))
+    resumed.add_record(rec(1, rc=20.0))  # the same index again replaces, never appends
+    data = on_disk(path)
+    assert [r["index"] for r in data["_checkpoint"]["records"]] == [0, 1]
+    assert data["_checkpoint"]["records"][1]["scores"]["score_route"] == 20.0
+    assert data["_checkpoint"]["progress"] == [2, 3]
+
+
+def test_simulation_crash_reruns_the_route_on_resume(tmp_path):
+    path = tmp_path / "r.json"
+    rf = ResultsFile.create(path, IDENTITY, total_routes=3)
+    rf.add_record(rec(0))
+    rf.add_record(rec(1, "Failed - Simulation crashed"))
+    data = on_disk(path)
+    assert data["entry_status"] == "Crashed" and data["eligible"] is False
+    assert data["_checkpoint"]["progress"] == [1, 3]
+    resumed = ResultsFile.open(path, IDENTITY, 3, resume=True)
+    assert resumed.entry_status == "Started"
+    assert resumed.pending_indices() == [1, 2]
+    resumed.add_record(rec(1, "Failed - Agent crashed"))
+    resumed.add_record(rec(2, "Completed", 100.0))
+    data = on_disk(path)
+    assert [(r["index"], r["status"]) for r in data["_checkpoint"]["records"]] == [
+        (0, "Failed - Agent got blocked"), (1, "Failed - Agent crashed"), (2, "Completed")]
+    assert resumed.finish() == ("Finished with agent errors", True)
+
+
+def test_invalid_sensors_rejects(tmp_path):
+    path = tmp_path / "r.json"
+    rf = ResultsFile.create(path, IDENTITY, total_routes=2)
+    rf.add_record(rec(0, "Failed - Agent's sensors were invalid", rc=0.0))
+    assert rf.entry_status == "Rejected" and rf.progress == (0, 2)
+
+
+def test_resume_refuses_another_run(tmp_path):
+    path = tmp_path / "r.json"
+    ResultsFile.create(path, IDENTITY, total_routes=3).add_record(rec(0))
+    before = path.read_bytes()
+    other = RunIdentity(**{**IDENTITY.to_json(), "agent": "agents.baselines:BlindAgent", "scenario": "1WA"})
+    with pytest.raises(ResultsMismatchError) as err:
+        ResultsFile.open(path, other, 3, resume=True)
+    message = str(err.value)
+    assert str(path) in message and "agent" in message and "scenario" in message and "\n" not in message
+    with pytest.raises(ResultsMismatchError, match="routes × repetitions: file has 3, this run has 4"):
+        ResultsFile.open(path, IDENTITY, 4, resume=True)
+    with pytest.raises(ResultsMismatchError, match="route_file_sha256"):
+        ResultsFile.open(path, RunIdentity(**{**IDENTITY.to_json(), "route_file_sha256": "cd" * 32}), 3, resume=True)
+    assert path.read_bytes() == before  # refused without touching the file
+
+
+def test_resume_refuses_foreign_or_broken_files(tmp_path):
+    leaderboard_file = tmp_path / "lb.json"
+    leaderboard_file.write_text(json.dumps({"_checkpoint": {"global_record": {}, "progress": [1, 2], "records": []}}))
+    with pytest.raises(ResultsMismatchError, match="no '_letfuser_bench' run identity"):
+        ResultsFile.open(leaderboard_file, IDENTITY, 2, resume=True)
+    broken = tmp_path / "broken.json"
+    broken.write_text("{ not json")
+    with pytest.raises(ResultsFileError, match="not valid JSON"):
+        ResultsFile.open(broken, IDENTITY, 2, resume=True)
+    duplicated = tmp_path / "dup.json"
+    rf = ResultsFile.create(duplicated, IDENTITY, 2)
+    rf.add_record(rec(0))
+    data = on_disk(duplicated)
+    data["_checkpoint"]["records"].append(data["_checkpoint"]["records"][0])
+    duplicated.write_text(json.dumps(data))
+    with pytest.raises(ResultsFileError, match="two records with index 0"):
+        ResultsFile.load(duplicated)
+
+
+def test_resume_without_a_file_starts_new_and_no_resume_overwrites(tmp_path):
+    path = tmp_path / "r.json"
+    rf = ResultsFile.open(path, IDENTITY, 2, resume=True)
+    assert not rf.resumed and path.exists()
+    rf.add_record(rec(0))
+    fresh = ResultsFile.open(path, IDENTITY, 2, resume=False)
+    assert fresh.records == [] and on_disk(path)["_checkpoint"]["progress"] == [0, 2]
+
+
+def test_add_record_validates(tmp_path):
+    rf = ResultsFile.create(tmp_path / "r.json", IDENTITY, total_routes=2)
+    with pytest.raises(ResultsFileError, match="outside 0..1"):
+        rf.add_record(rec(5))
+    with pytest.raises(ValueError, match="unknown entry status"):
+        rf.set_entry_status("Done")
+
+
+def test_sensors_and_single_route_nan_std(tmp_path):
+    path = tmp_path / "r.json"
+    rf = ResultsFile.create(path, IDENTITY, total_routes=1)
+    rf.set_sensors(["carla_gnss", "carla_imu"])
+    rf.add_record(rec(0, "Completed", 100.0))
+    data = on_disk(path)
+    assert data["sensors"] == ["carla_gnss", "carla_imu"]
+    assert data["_checkpoint"]["global_record"]["scores_std_dev"]["score_composed"] == "NaN"
+    assert rf.finish() == ("Finished", True)
+
+
+def test_render_table(tmp_path):
+    rf = ResultsFile.create(tmp_path / "r.json", IDENTITY, total_routes=3)
+    rf.add_record(rec(0, "Completed", 100.0, [InfractionEvent(T.COLLISION_VEHICLE, "hit"),
+                                              InfractionEvent(T.COLLISION_VEHICLE, "hit again")]))
+    rf.add_record(rec(1))
+    table = render_table(rf.data)
+    assert "RouteScenario_0" in table and "Completed" in table and "veh×2" in table
+    assert "not run" in table and "Failed - Agent got blocked" in table
+    assert "DS 15.333 ±" in table  # (36 + 10 + 0) / 3 and "2 of 3 routes ran" in table
+    assert rf.render() == table
+
+
+def test_file_sha256(tmp_path):
+    f = tmp_path / "routes.xml"
+    f.write_bytes(b"<routes/>")
+    import hashlib
+
+    assert file_sha256(f) == hashlib.sha256(b"<routes/>").hexdigest()
