@@ -15,7 +15,9 @@ Prints, for an ego driving 0.5 m per frame along a street with moving traffic:
 Runs on one core: numba threads are set to 1 before numba is imported and
 the process is pinned to one CPU (``--no-pin`` to skip). The first frame
 (compilation, or cache load) is excluded; each figure is the best of
-``--repeat`` passes over the route.
+``--repeat`` passes over the route: per wall-clock second (best pass) and per
+CPU second of this process (each frame's fastest repeat; robust when the
+core is shared with other work).
 """
 from __future__ import annotations
 
@@ -96,24 +98,34 @@ def load_town_scene(name: str, frames: int, seed: int) -> BenchScene:
 
 
 def _best_rate(fn: Callable[[int], object], frames: int, repeat: int) -> tuple[float, float]:
-    """(best frames/s, best CPU ms per frame) over ``repeat`` passes of frames 1..frames-1."""
+    """(frames per wall second, frames per CPU second) over frames 1..frames-1, run ``repeat`` times.
+
+    Wall: the best whole pass. CPU: every frame is timed on its own and its
+    fastest repeat kept, which filters out slowdowns from other work sharing
+    the core (this machine is shared); the sum of those minima gives the rate.
+    """
     fn(0)  # compile / warm caches
-    best_rate, best_cpu = 0.0, float("inf")
-    for _ in range(repeat):
-        t, c = time.perf_counter(), time.process_time()
+    best_wall = 0.0
+    per_frame = np.full((repeat, frames - 1), np.inf)
+    for r in range(repeat):
+        t = time.perf_counter()
         for k in range(1, frames):
+            c = time.process_time()
             fn(k)
-        wall, cpu = time.perf_counter() - t, time.process_time() - c
-        best_rate = max(best_rate, (frames - 1) / wall)
-        best_cpu = min(best_cpu, cpu / (frames - 1) * 1e3)
-    return best_rate, best_cpu
+            per_frame[r, k - 1] = time.process_time() - c
+        best_wall = max(best_wall, (frames - 1) / (time.perf_counter() - t))
+    return best_wall, (frames - 1) / max(float(per_frame.min(axis=0).sum()), 1e-9)
+
+
+def _line(label: str, wall: float, cpu: float) -> str:
+    return f"{label}: {wall:7.1f}/s wall, {cpu:7.1f}/s CPU ({1e3 / cpu:.2f} ms CPU each)"
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--town", default="synthetic", help="'synthetic' (default) or a town name, e.g. town05")
     ap.add_argument("--frames", type=int, default=200, help="route length in frames (0.5 m apart)")
-    ap.add_argument("--repeat", type=int, default=3, help="passes over the route; the best is printed")
+    ap.add_argument("--repeat", type=int, default=5, help="passes over the route; the best is printed")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--view-range", type=float, default=150.0, help="camera culling radius [m]")
     ap.add_argument("--no-pin", action="store_true", help="do not pin the process to one CPU")
@@ -143,19 +155,19 @@ def main(argv: list[str] | None = None) -> int:
     n = len(egos)
     box_cache = [boxes(k) for k in range(n)]  # traffic is not part of the sensor cost
 
-    rate, cpu = _best_rate(lambda k: rig.render_mounts(egos[k], RIG_MOUNTS, box_cache[k], lighting), n, args.repeat)
-    print(f"rig renders/s (3 cameras x rgb+depth+semantic, 320x160): {rate:7.1f}   ({cpu:.2f} ms CPU per rig)")
+    wall, cpu = _best_rate(lambda k: rig.render_mounts(egos[k], RIG_MOUNTS, box_cache[k], lighting), n, args.repeat)
+    print(_line("rig renders (3 cameras x rgb+depth+semantic, 320x160, one pass each)", wall, cpu))
 
     for label, specs in (("LETFUSER_RIG", LETFUSER_RIG), ("LETFUSER_RIG_WITH_SEMANTICS", LETFUSER_RIG_WITH_SEMANTICS)):
         suite = SensorSuite(specs, scene, view_range=args.view_range)
-        rate, cpu = _best_rate(lambda k: suite.read(egos[k], box_cache[k], k, lighting), n, args.repeat)
-        print(f"suite reads/s, {label} ({len(specs)} sensors, {suite.n_render_passes} passes, CARLA BGRA): "
-              f"{rate:7.1f}   ({cpu:.2f} ms CPU per read)")
+        wall, cpu = _best_rate(lambda k: suite.read(egos[k], box_cache[k], k, lighting), n, args.repeat)
+        print(_line(f"suite reads, {label} ({len(specs)} sensors, {suite.n_render_passes} passes, CARLA BGRA)",
+                    wall, cpu))
 
     suite = SensorSuite(LETFUSER_RIG, scene, view_range=args.view_range)
     data = suite.read(egos[0], box_cache[0], 0, lighting)
-    rate, cpu = _best_rate(lambda k: strips_from_input_data(data), min(n, 100), args.repeat)
-    print(f"strip builds/s (rgb + depth 160x768 from input_data): {rate:7.1f}   ({cpu:.2f} ms CPU)")
+    wall, cpu = _best_rate(lambda k: strips_from_input_data(data), min(n, 100), args.repeat)
+    print(_line("strip builds (rgb + depth 160x768 from input_data)", wall, cpu))
     return 0
 
 

@@ -15,7 +15,7 @@ from envs.actors.collision import CollisionClass, Footprints, boxes_overlap
 from envs.actors.ego import EgoParams, EgoState, EgoVehicle
 from envs.actors.traffic import Traffic, TrafficDensity
 from envs.actors.vehicles import ObstacleEntry
-from envs.world.geometry import BoxSet
+from envs.world.geometry import BoxSet, box_corners_2d
 from envs.world.town import Town, make_town
 
 __all__ = ["DT", "Collision", "World"]
@@ -48,6 +48,30 @@ class StepReport:
 
 
 _KIND_NAMES = {0: "car", 1: "van", 2: "truck", 3: "cyclist"}
+PROP_ID_BASE = 1_000_000  #: ids of scripted props in collision reports
+
+
+@dataclass
+class Prop:
+    """A scripted box placed by a scenario: a parked occluder, a barrier, a crossing cyclist.
+
+    Attributes:
+        center: (x, y) [m]; length, width, height [m]; yaw [rad];
+        velocity: (vx, vy) [m/s], applied every tick while ``moving``;
+        cls: collision class; kind: name used in messages; semantic: CARLA tag; color: RGB.
+    """
+
+    center: np.ndarray
+    length: float
+    width: float
+    height: float
+    yaw: float
+    cls: CollisionClass
+    kind: str
+    semantic: int
+    color: tuple[int, int, int]
+    velocity: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    moving: bool = False
 
 
 def validate_seed(seed: object) -> int:
@@ -83,6 +107,7 @@ class World:
         self.time = 0.0
         self.frame = 0
         self.extra_obstacles: list[ObstacleEntry] = []
+        self.props: list[Prop] = []
         self.ego_lane = -1
         self.ego_s = 0.0
 
@@ -92,8 +117,10 @@ class World:
         self.ego = EgoVehicle(ego, self.ego_params)
         self.time = 0.0
         self.frame = 0
+        self.props = []
+        self.extra_obstacles = []
         self._locate_ego()
-        self.traffic.reset(self.ego.state.position)
+        self.traffic.reset(self.ego.state.position, self._ego_obstacles())
 
     def step(self, steer: float, throttle: float, brake: float) -> StepReport:
         """Advance the world by one tick of :data:`DT` under the ego's control."""
@@ -103,7 +130,10 @@ class World:
         self.frame += 1
         self.time += DT
         self._locate_ego()
-        obstacles = self._ego_obstacles() + self.extra_obstacles
+        for p in self.props:
+            if p.moving:
+                p.center = p.center + p.velocity * DT
+        obstacles = self._ego_obstacles() + self.extra_obstacles + self._prop_obstacles()
         connector = self.ego_lane if self.ego_lane >= 0 and self.town.lanes.junction[self.ego_lane] >= 0 else -1
         self.traffic.step(DT, self.ego.state.position, obstacles, connector)
         report.collisions = self.ego_collisions()
@@ -120,17 +150,59 @@ class World:
         self.ego_lane, self.ego_s = lane, ss
 
     def _ego_obstacles(self) -> list[ObstacleEntry]:
-        """The ego as an obstacle on every lane it overlaps (so NPCs stop behind it)."""
+        """The ego as an obstacle for NPCs: on every lane it overlaps, and on the lane of any
+        nearby NPC whose path over the next 2 s would sweep into it (turning trucks)."""
         s = self.ego.state
         half = 0.5 * self.ego_params.length
-        out = []
-        for lane, ss, lat, dist in self.town.lanes.project_per_lane(s.position, 2.8):
-            out.append(ObstacleEntry(lane, ss, half, s.speed))
+        out = [ObstacleEntry(lane, ss, half, s.speed)
+               for lane, ss, lat, dist in self.town.lanes.project_per_lane(s.position, 3.0)]
+        veh = self.traffic.vehicles
+        idx = veh.active
+        if idx.size == 0:
+            return out
+        near = idx[np.hypot(veh.x[idx] - s.x, veh.y[idx] - s.y) < 20.0]
+        if near.size == 0:
+            return out
+        L = self.town.lanes
+        ego_c = box_corners_2d(np.array([[s.x, s.y]]), np.array([self.ego_params.length + 0.6]),
+                               np.array([self.ego_params.width + 0.6]), np.array([s.yaw]))[0]
+        ahead = np.array([0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0])
+        m, t = near.size, ahead.size
+        lane = np.repeat(veh.lane[near], t)
+        s_f = np.minimum(np.repeat(veh.s[near], t) + np.tile(ahead, m), L.length[lane])
+        pos, yaw = L.pose(lane, s_f, np.repeat(veh.lat[near] + veh.lat_bias[near], t))
+        c = box_corners_2d(pos, np.repeat(veh.length[near], t), np.repeat(veh.width[near], t), yaw)
+        hit = boxes_overlap(np.repeat(ego_c[None], m * t, 0), c).reshape(m, t)
+        for row in np.flatnonzero(hit.any(axis=1)):
+            k = row * t + int(np.argmax(hit[row]))
+            out.append(ObstacleEntry(int(lane[k]), float(s_f[k]) + 0.5 * veh.length[near[row]] + 0.1, 0.1, 0.0))
         return out
 
+    def _prop_obstacles(self) -> list[ObstacleEntry]:
+        """Props and scripted pedestrians on the road, as obstacles for NPCs."""
+        out = []
+        for p in self.props:
+            for lane, ss, lat, dist in self.town.lanes.project_per_lane(p.center, 0.5 * p.width + 1.6):
+                out.append(ObstacleEntry(lane, ss, 0.5 * p.length, 0.0))
+        ped = self.traffic.pedestrians
+        for i in ped.active[ped.state[ped.active] == 3]:  # PedState.FREE
+            for lane, ss, lat, dist in self.town.lanes.project_per_lane(np.array([ped.x[i], ped.y[i]]), 2.2):
+                out.append(ObstacleEntry(lane, ss, 0.5, 0.0))
+        return out
+
+    def prop_footprints(self) -> Footprints:
+        """Footprints of the scripted props."""
+        n = len(self.props)
+        if n == 0:
+            return Footprints.concat([])
+        return Footprints(np.array([p.center for p in self.props]), np.array([p.length for p in self.props]),
+                          np.array([p.width for p in self.props]), np.array([p.yaw for p in self.props]),
+                          np.array([int(p.cls) for p in self.props], np.int8), PROP_ID_BASE + np.arange(n))
+
     def actor_footprints(self) -> Footprints:
-        """Footprints of every NPC vehicle, cyclist and pedestrian."""
-        return Footprints.concat([self.traffic.vehicles.footprints(), self.traffic.pedestrians.footprints()])
+        """Footprints of every NPC vehicle, cyclist, pedestrian and scripted prop."""
+        return Footprints.concat([self.traffic.vehicles.footprints(), self.traffic.pedestrians.footprints(),
+                                  self.prop_footprints()])
 
     def ego_collisions(self) -> list[Collision]:
         """Everything the ego's footprint overlaps now."""
@@ -147,7 +219,9 @@ class World:
                 veh = self.traffic.vehicles
                 for k in hit:
                     uid = int(fp.ids[k])
-                    if fp.cls[k] == CollisionClass.VEHICLE:
+                    if uid >= PROP_ID_BASE:
+                        kind = self.props[uid - PROP_ID_BASE].kind
+                    elif fp.cls[k] == CollisionClass.VEHICLE:
                         slot = np.flatnonzero(veh.alive & (veh.uid == uid))
                         kind = _KIND_NAMES.get(int(veh.kind[slot[0]]), "vehicle") if slot.size else "vehicle"
                     else:
@@ -161,6 +235,12 @@ class World:
     def boxes(self, include_ego: bool = False) -> BoxSet:
         """Everything dynamic to render: NPCs, pedestrians, traffic-light lamps (and the ego)."""
         parts = [self.traffic.boxes(), self.town.scenery.light_boxes(self.traffic.lights.lane_state)]
+        if self.props:
+            parts.append(BoxSet(np.array([p.center for p in self.props]), np.zeros(len(self.props)),
+                                np.array([p.length for p in self.props]), np.array([p.width for p in self.props]),
+                                np.array([p.height for p in self.props]), np.array([p.yaw for p in self.props]),
+                                np.array([p.semantic for p in self.props], np.uint8),
+                                np.array([p.color for p in self.props], np.uint8)))
         if include_ego:
             parts.append(self.ego.boxes())
         return BoxSet.concat(parts)

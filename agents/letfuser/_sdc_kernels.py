@@ -51,13 +51,17 @@ def sdc_from_labels(
 def sdc_from_scores(
     depth, scores, lateral, half_wide, col_scale, row_scale, col_max, crop_w, base, table, out
 ):  # pragma: no cover - compiled
-    """As :func:`sdc_from_labels` with the class = argmax over ``scores`` (B, C, H, W) float32."""
+    """As :func:`sdc_from_labels` with the class = argmax over ``scores`` (B, C, H, W)
+    (first maximum on ties). The running maximum goes plane by plane along image
+    rows, which vectorises; NCHW-contiguous scores are the fast case."""
     n_b, n_c, n_h, n_w = scores.shape
+    best = np.empty(n_w, np.float32)
+    cls = np.zeros(n_w, np.int64)
     for bh in range(n_b * n_h):
         b = bh // n_h
         r = bh - b * n_h
-        best = scores[b, 0, r].copy()
-        cls = np.zeros(n_w, np.int64)
+        best[:] = scores[b, 0, r]
+        cls[:] = 0
         for c in range(1, n_c):
             plane = scores[b, c, r]
             for u in range(n_w):

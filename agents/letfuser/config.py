@@ -100,6 +100,9 @@ class EfficientNetConfig:
     layers_override: tuple[int, ...] | None = None
     """Explicit layer counts of stages 1..7; replaces the depth-scaled B0 counts."""
 
+    expand_override: tuple[int, ...] | None = None
+    """Explicit MBConv expansion ratios of stages 1..7 (B0: 1, 6, 6, 6, 6, 6, 6)."""
+
     def channels(self) -> tuple[int, ...]:
         """Channels ``(stem, stage1..stage7, head)`` after width scaling."""
         if self.channel_override is not None:
@@ -113,6 +116,12 @@ class EfficientNetConfig:
         if self.layers_override is not None:
             return tuple(self.layers_override)
         return tuple(int(math.ceil(s[5] * self.depth_mult)) for s in B0_STAGES)
+
+    def expansions(self) -> tuple[int, ...]:
+        """MBConv expansion ratio per stage."""
+        if self.expand_override is not None:
+            return tuple(self.expand_override)
+        return tuple(s[0] for s in B0_STAGES)
 
     def strides(self) -> tuple[int, ...]:
         """Strides ``(stem, stage1..stage7)``."""
@@ -210,6 +219,8 @@ class LeTFuserConfig:
     """``conv1_down`` output channels (full-resolution skip, stride ``down_stride``)."""
 
     down_stride: int = 2
+    down_kernel: int = 3
+    """``conv1_down`` kernel; an even kernel equal to the stride tiles the image (no padding)."""
     decoder_channels: tuple[int, int, int, int] | None = None
     """Outputs of conv3/conv2/conv1/conv0_ss_f; ``None`` → (d3, d2, d1, 32) from the encoder."""
 
@@ -319,27 +330,34 @@ def paper_config() -> LeTFuserConfig:
 
 
 def lite_config() -> LeTFuserConfig:
-    """The same architecture scaled down for CPU training and CI (< 3 M parameters).
+    """The same architecture scaled down for CPU training and CI (0.63 M parameters).
 
-    Level-1 stride 8 (instead of 4) keeps stage-1 attention cheap; the SDC
-    encoder correspondingly reaches stride 32 with a stride-4 stem.
+    Sized for a batch-1 forward of ≤ 20 ms on 2 CPU threads, where the fixed
+    cost of the full-resolution maps (23×160×768 segmentation and SDC)
+    dominates. Level-1 stride 8 (instead of 4) keeps stage-1 attention cheap
+    (its keys and values are further strided by 4); the SDC encoder
+    correspondingly reaches stride 32, from a stride-8 patchifying stem (8×8
+    kernel: every SDC cell is seen). Stage 3 and the heads are comparatively
+    wide because at 5×24 tokens width costs little time.
     """
     cvt = (
-        CvTStageConfig(embed_dim=32, depth=1, num_heads=1, patch_size=8, patch_stride=8, patch_padding=0),
-        CvTStageConfig(embed_dim=64, depth=1, num_heads=2, patch_size=3, patch_stride=2, patch_padding=1),
+        CvTStageConfig(embed_dim=16, depth=1, num_heads=1, patch_size=8, patch_stride=8, patch_padding=0,
+                       mlp_ratio=2.0, kv_stride=4),
+        CvTStageConfig(embed_dim=48, depth=1, num_heads=2, patch_size=3, patch_stride=2, patch_padding=1),
         CvTStageConfig(
-            embed_dim=128, depth=2, num_heads=4, patch_size=3, patch_stride=2, patch_padding=1,
+            embed_dim=128, depth=1, num_heads=4, patch_size=3, patch_stride=2, patch_padding=1,
             cls_token=True, drop_path_rate=0.1,
         ),
     )
     sdc = EfficientNetConfig(
         in_channels=N_CLASSES,
-        stem_kernel=4,
-        stem_padding=0,  # k4 s4 tiles the map: every SDC cell is seen
+        stem_kernel=8,
+        stem_padding=0,
         used_stages=5,
-        stage_strides=(4, 1, 2, 2, 2, 1, 2, 1),
-        channel_override=(16, 8, 16, 24, 40, 56, 96, 160, 640),
+        stage_strides=(8, 1, 2, 2, 1, 1, 2, 1),
+        channel_override=(8, 8, 16, 24, 32, 48, 96, 160, 640),
         layers_override=(1, 1, 1, 1, 1, 1, 1),
+        expand_override=(1, 3, 3, 3, 3, 3, 3),
     )
     return LeTFuserConfig(
         name="lite",
@@ -347,8 +365,9 @@ def lite_config() -> LeTFuserConfig:
         sdc_effnet=sdc,
         down_channels=8,
         down_stride=4,
-        decoder_channels=(96, 48, 24, 12),
-        final_channels=8,
+        down_kernel=4,
+        decoder_channels=(64, 32, 8, 4),
+        final_channels=4,
         neck_channels=128,
         neck_out=64,
         measurement_hidden=48,
@@ -394,8 +413,9 @@ def named_config(
         else:
             rgb = EfficientNetConfig(
                 in_channels=3, stem_kernel=4, stem_padding=0, used_stages=5, stage_strides=(4, 1, 2, 2, 2, 1, 2, 1),
-                channel_override=(16, 8, 32, 64, 128, 128, 160, 160, 640),
+                channel_override=(16, 8, 16, 48, 128, 128, 160, 160, 640),
                 layers_override=(1, 1, 1, 1, 1, 1, 1),
+                expand_override=(1, 3, 3, 3, 3, 3, 3),
             )
             cfg = replace(cfg, rgb_encoder="efficientnet", rgb_effnet=rgb, cvt_stages=(), rgb_effnet_levels=(2, 3, 5))
     if no_side_sdc:
@@ -442,7 +462,7 @@ def config_from_dict(data: dict[str, Any]) -> LeTFuserConfig:
     for key in ("rgb_effnet", "sdc_effnet"):
         if d.get(key) is not None:
             e = dict(d[key])
-            for t in ("stage_strides", "channel_override", "layers_override"):
+            for t in ("stage_strides", "channel_override", "layers_override", "expand_override"):
                 if e.get(t) is not None:
                     e[t] = tuple(e[t])
             d[key] = _build(EfficientNetConfig, e)

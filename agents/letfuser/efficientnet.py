@@ -89,13 +89,15 @@ class EfficientNetEncoder(nn.Module):
         ch = cfg.channels()
         layers = cfg.layers()
         strides = cfg.strides()
+        expansions = cfg.expansions()
         total_blocks = sum(layers)
         n_built = 8 if cfg.include_unused else cfg.used_stages
         feats: list[nn.Module] = [
             ConvNormAct(cfg.in_channels, ch[0], cfg.stem_kernel, stride=strides[0], padding=cfg.stem_padding)
         ]
         block_id = 0
-        for i, (expand, kernel, _stride, _cin, _cout, _n) in enumerate(B0_STAGES):
+        for i, (_expand, kernel, _stride, _cin, _cout, _n) in enumerate(B0_STAGES):
+            expand = expansions[i]
             stage: list[nn.Module] = []
             for j in range(layers[i]):
                 c_in = ch[i] if j == 0 else ch[i + 1]

@@ -6,16 +6,42 @@ import torch.nn.functional as F
 from torch import nn
 
 
-def conv_bn(x: torch.Tensor, conv: nn.Conv2d, bn: nn.BatchNorm2d) -> torch.Tensor:
-    """``bn(conv(x))``; in eval mode as one conv with the BatchNorm folded in
-    (same result, one pass over the output instead of two)."""
-    if bn.training or not bn.track_running_stats or bn.running_var is None:
-        return bn(conv(x))
+def _fold(conv: nn.Conv2d, bn: nn.BatchNorm2d) -> tuple[torch.Tensor, torch.Tensor]:
+    """Weight and bias of the conv with the (eval-mode) BatchNorm folded in."""
+    assert bn.running_var is not None and bn.running_mean is not None
     scale = bn.weight * torch.rsqrt(bn.running_var + bn.eps)
     bias = bn.bias - bn.running_mean * scale
     if conv.bias is not None:
         bias = bias + conv.bias * scale
-    weight = conv.weight * scale.view(-1, 1, 1, 1)
+    return conv.weight * scale.view(-1, 1, 1, 1), bias
+
+
+def _state_key(*tensors: torch.Tensor | None) -> tuple[int, ...]:
+    """Changes whenever one of the tensors is replaced or modified in place."""
+    key: list[int] = []
+    for t in tensors:
+        if t is not None:
+            key += [t.data_ptr(), t._version]
+    return tuple(key)
+
+
+def conv_bn(x: torch.Tensor, conv: nn.Conv2d, bn: nn.BatchNorm2d) -> torch.Tensor:
+    """``bn(conv(x))``. In eval mode the BatchNorm is folded into the conv (same
+    result, one pass over the output instead of two); without autograd the
+    folded weights are cached on the BatchNorm module until a parameter or
+    statistic changes (optimizer step, ``load_state_dict``, …)."""
+    if bn.training or not bn.track_running_stats or bn.running_var is None:
+        return bn(conv(x))
+    if torch.is_grad_enabled():
+        weight, bias = _fold(conv, bn)
+    else:
+        key = _state_key(conv.weight, conv.bias, bn.weight, bn.bias, bn.running_mean, bn.running_var)
+        cached = bn.__dict__.get("_letfuser_folded")
+        if cached is None or cached[0] != key or cached[1].device != x.device:
+            with torch.no_grad():
+                cached = (key, *_fold(conv, bn))
+            bn.__dict__["_letfuser_folded"] = cached
+        weight, bias = cached[1], cached[2]
     return F.conv2d(x, weight, bias, conv.stride, conv.padding, conv.dilation, conv.groups)
 
 
@@ -65,11 +91,12 @@ class FinalBlock(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         y = self.conv_block0(x)
-        # the 1×1 conv as one GEMM per sample (faster than a thin full-resolution conv
-        # on CPU; yields a contiguous NCHW map whatever the input's memory layout)
+        # The 1×1 conv as one GEMM per sample: it yields a contiguous NCHW map whatever
+        # the input's memory layout (the SDC's argmax runs plane by plane), and on CPU
+        # it is faster than a thin full-resolution conv. bmm rather than matmul: matmul
+        # on a weight that requires grad takes a much slower path.
         b, c, h, w = y.shape
         conv = self.conv_block1
-        # (bmm, not matmul: matmul on a weight that requires grad takes a much slower path)
         out = torch.bmm(conv.weight.view(1, -1, c).expand(b, -1, -1), y.flatten(2))
         if conv.bias is not None:
             out = out.add_(conv.bias.view(1, -1, 1))

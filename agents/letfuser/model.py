@@ -66,7 +66,11 @@ class LeTFuser(nn.Module):
         else:
             assert cfg.rgb_effnet is not None
             self.rgb_encoder = EfficientNetEncoder(cfg.rgb_effnet)
-        self.conv1_down = ConvBNReLU(3, cfg.down_channels, stride=cfg.down_stride)
+        k = cfg.down_kernel
+        self.conv1_down = ConvBNReLU(
+            3, cfg.down_channels, stride=cfg.down_stride, kernel=k,
+            padding=(k - 1) // 2 if k % 2 else (k - cfg.down_stride) // 2,
+        )
         self.conv1_down.apply(kaiming_init)
         self.conv3_ss_f = ConvBlock(d3, dec[0])
         self.conv2_ss_f = ConvBlock(dec[0] + d2, dec[1])

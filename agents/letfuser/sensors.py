@@ -13,6 +13,11 @@ from typing import Any
 
 import numpy as np
 
+try:  # fast channel swaps; numpy fallbacks below
+    import cv2
+except ImportError:  # pragma: no cover
+    cv2 = None
+
 CAMERA_POSITIONS = ("left", "front", "right")
 """Camera order in the strip."""
 
@@ -63,43 +68,56 @@ def letfuser_sensors(rig: CameraRig = DEFAULT_RIG) -> list[dict[str, Any]]:
     return sensors
 
 
-def _crop(position: str, image: np.ndarray, rig: CameraRig) -> np.ndarray:
-    keep = rig.side_keep
-    if position == "left":
-        return image[:, rig.width - keep:]
-    if position == "right":
-        return image[:, :keep]
-    return image
-
-
 def _camera(input_data: dict[str, tuple[int, Any]], sensor_id: str, rig: CameraRig) -> np.ndarray:
     try:
         image = np.asarray(input_data[sensor_id][1])
     except KeyError:
         raise KeyError(f"input_data lacks sensor {sensor_id!r}") from None
-    if image.shape[:2] != (rig.height, rig.width) or image.ndim != 3 or image.shape[2] < 3:
-        raise ValueError(f"{sensor_id}: expected a {rig.height}x{rig.width}x4 BGRA image, got {image.shape}")
+    if image.ndim != 3 or image.shape != (rig.height, rig.width, 4) or image.dtype != np.uint8:
+        raise ValueError(
+            f"{sensor_id}: expected a {rig.height}x{rig.width}x4 uint8 BGRA image, got {image.shape} {image.dtype}"
+        )
     return image
+
+
+def bgra_strip(input_data: dict[str, tuple[int, Any]], kind: str, rig: CameraRig = DEFAULT_RIG) -> np.ndarray:
+    """The ``(H, 768, 4)`` BGRA strip of the three ``kind`` ("rgb" | "depth") cameras."""
+    keep = rig.side_keep
+    out = np.empty((rig.height, rig.strip_width, 4), np.uint8)
+    out[:, :keep] = _camera(input_data, f"{kind}_left", rig)[:, rig.width - keep:]  # its right part
+    out[:, keep:keep + rig.width] = _camera(input_data, f"{kind}_front", rig)
+    out[:, keep + rig.width:] = _camera(input_data, f"{kind}_right", rig)[:, :keep]  # its left part
+    return out
 
 
 def rgb_strip(input_data: dict[str, tuple[int, Any]], rig: CameraRig = DEFAULT_RIG) -> np.ndarray:
     """The ``(H, 768, 3)`` uint8 RGB strip from the three BGRA cameras."""
-    out = np.empty((rig.height, rig.strip_width, 3), np.uint8)
-    col = 0
-    for pos in CAMERA_POSITIONS:
-        crop = _crop(pos, _camera(input_data, f"rgb_{pos}", rig), rig)
-        w = crop.shape[1]
-        out[:, col:col + w] = crop[:, :, 2::-1]  # BGR(A) → RGB
-        col += w
-    return out
+    strip = bgra_strip(input_data, "rgb", rig)
+    if cv2 is not None:
+        return cv2.cvtColor(strip, cv2.COLOR_BGRA2RGB)
+    return np.ascontiguousarray(strip[:, :, 2::-1])
+
+
+_DEPTH_SCALE = np.float32(1000.0 / (256.0**3 - 1.0))
 
 
 def decode_depth(bgra: np.ndarray) -> np.ndarray:
-    """CARLA 24-bit planar depth (BGRA uint8) → metres, float32."""
-    b = bgra[..., 0].astype(np.float32)
-    g = bgra[..., 1].astype(np.float32)
-    r = bgra[..., 2].astype(np.float32)
-    return (r + g * 256.0 + b * 65536.0) * np.float32(1000.0 / (256.0**3 - 1.0))
+    """CARLA 24-bit planar depth (BGRA uint8, ``(..., 4)``) → metres, float32.
+
+    ``d = 1000 · (R + 256 G + 65536 B) / (256³ − 1)``; the 24-bit integer is
+    exact in float32, so the result has a single rounding.
+    """
+    bgra = np.ascontiguousarray(bgra, dtype=np.uint8)
+    if cv2 is not None and bgra.ndim == 3:
+        rgba = cv2.cvtColor(bgra, cv2.COLOR_BGRA2RGBA)  # bytes R, G, B, A = little-endian R + 256 G + 65536 B + …
+        value = rgba.view(np.uint32)[..., 0]
+        value &= 0xFFFFFF
+    else:
+        b, g, r = (bgra[..., i].astype(np.uint32) for i in range(3))
+        value = r + (g << 8) + (b << 16)
+    out = value.astype(np.float32)
+    out *= _DEPTH_SCALE
+    return out
 
 
 def encode_depth(depth_m: np.ndarray) -> np.ndarray:
@@ -115,11 +133,4 @@ def encode_depth(depth_m: np.ndarray) -> np.ndarray:
 
 def depth_strip(input_data: dict[str, tuple[int, Any]], rig: CameraRig = DEFAULT_RIG) -> np.ndarray:
     """The ``(H, 768)`` float32 depth strip [m] from the three depth cameras."""
-    out = np.empty((rig.height, rig.strip_width), np.float32)
-    col = 0
-    for pos in CAMERA_POSITIONS:
-        crop = _crop(pos, _camera(input_data, f"depth_{pos}", rig), rig)
-        w = crop.shape[1]
-        out[:, col:col + w] = decode_depth(crop)
-        col += w
-    return out
+    return decode_depth(bgra_strip(input_data, "depth", rig))

@@ -30,7 +30,7 @@ class TrafficDensity:
     vehicles: int = 40
     cyclists: int = 10
     pedestrians: int = 40
-    radius: float = 150.0
+    radius: float = 200.0
     retire_margin: float = 30.0
     spawn_min_distance: float = 70.0
 
@@ -87,6 +87,9 @@ class Traffic:
         self.frame = 0
         self._obstacles: list[ObstacleEntry] = []
         self._ego_xy: np.ndarray | None = None
+        cws = town.sidewalks.crosswalks
+        self._cw_centres = np.array([c.ends.mean(axis=0) for c in cws]).reshape(-1, 2)
+        self._cw_unsignalised = np.array([not c.signalised for c in cws], bool)
         lanes = town.graph.lanes
         # spawn candidates: lane samples every ~5 m
         step = max(int(5.0 / lanes.ds), 1)
@@ -188,6 +191,11 @@ class Traffic:
         lanes = self.town.graph.lanes
         same = idx[(veh.lane[idx] == lane) & (veh.s[idx] > s)]
         d = float(np.min(veh.s[same]) - s) if same.size else np.inf
+        for ob in self._obstacles:  # the ego
+            if ob.lane == lane and ob.s > s:
+                d = min(d, ob.s - ob.half_length - s)
+            elif ob.lane in lanes.successors[lane]:
+                d = min(d, lanes.length[lane] - s + ob.s - ob.half_length)
         d_end = float(lanes.length[lane] - s)
         if veh.stop_kind[lane] != "none":
             d = min(d, d_end)
@@ -205,9 +213,9 @@ class Traffic:
             self.pedestrians.spawn(int(self._ped_block[k]), float(self._ped_p[k] + self.rng.uniform(0, 6.0)))
 
     # ----------------------------------------------------------------- stepping
-    def reset(self, ego_xy: np.ndarray) -> None:
+    def reset(self, ego_xy: np.ndarray, obstacles: list[ObstacleEntry] | None = None) -> None:
         """Populate around the ego's start and settle lights at time 0."""
-        self._obstacles = []
+        self._obstacles = list(obstacles or [])
         self._ego_xy = np.asarray(ego_xy, np.float64)
         self.lights.update(0.0)
         self.populate(self._ego_xy, first=True)
@@ -230,24 +238,17 @@ class Traffic:
 
     def _vehicles_near_crosswalks(self) -> np.ndarray:
         """(n_crosswalks,) a vehicle (or the ego) will reach an unsignalised crosswalk within ~4 s."""
-        sw = self.town.sidewalks
-        near = np.zeros(len(sw.crosswalks), bool)
+        near = np.zeros(self._cw_centres.shape[0], bool)
+        if near.size == 0:
+            return near
         veh = self.vehicles
         idx = veh.active
-        lanes = self.town.graph.lanes
-        for cw in sw.crosswalks:
-            if cw.signalised:
-                continue
-            centre = cw.ends.mean(axis=0)
-            if idx.size:
-                d = np.hypot(veh.x[idx] - centre[0], veh.y[idx] - centre[1])
-                close = d < np.maximum(12.0, veh.v[idx] * 4.0 + 8.0)
-                if close.any():
-                    near[cw.id] = True
-                    continue
-            if self._ego_xy is not None and np.hypot(*(self._ego_xy - centre)) < 14.0:
-                near[cw.id] = True
-        del lanes
+        c = self._cw_centres[self._cw_unsignalised]
+        if idx.size:
+            d = np.hypot(c[:, None, 0] - veh.x[idx][None], c[:, None, 1] - veh.y[idx][None])
+            near[self._cw_unsignalised] = (d < np.maximum(12.0, veh.v[idx] * 4.0 + 8.0)[None]).any(axis=1)
+        if self._ego_xy is not None:
+            near[self._cw_unsignalised] |= np.hypot(c[:, 0] - self._ego_xy[0], c[:, 1] - self._ego_xy[1]) < 14.0
         return near
 
     def boxes(self) -> BoxSet:

@@ -103,6 +103,12 @@ class VehicleFleet:
         self.x = np.zeros(n)
         self.y = np.zeros(n)
         self.yaw = np.zeros(n)
+        # scripted behaviour (1WA): rules ignored, forced braking, frozen in place, fixed paths
+        self.ignore_rules = np.zeros(n, bool)
+        self.forced_decel = np.zeros(n)  # [m/s²] applied while time < forced_until
+        self.forced_until = np.full(n, -np.inf)
+        self.frozen_until = np.full(n, -np.inf)  # stands still (hazard lights) until [s]
+        self.paths: dict[int, list[int]] = {}  # slot → lanes to take next, in order
         self.frame = 0
         self.time = 0.0
         self._next_uid = 1
@@ -200,8 +206,20 @@ class VehicleFleet:
         self.stop_time[i] = np.inf
         self.v[i] = self.desired_speed(i) if speed is None else speed
         self.a[i] = 0.0
+        self.ignore_rules[i] = False
+        self.forced_decel[i] = 0.0
+        self.forced_until[i] = -np.inf
+        self.frozen_until[i] = -np.inf
+        self.paths.pop(i, None)
         self._update_pose(np.array([i]))
         return i
+
+    def set_path(self, slot: int, lanes: list[int]) -> None:
+        """Make vehicle ``slot`` take ``lanes`` (successors of its current lane, in order) next."""
+        lanes = [int(x) for x in lanes]
+        self.paths[slot] = lanes[2:]
+        self.next_lane[slot] = lanes[0] if lanes else self._pick_successor(int(self.lane[slot]))
+        self.next_lane2[slot] = lanes[1] if len(lanes) > 1 else self._pick_successor(int(self.next_lane[slot]))
 
     def retire(self, idx: np.ndarray) -> None:
         """Remove vehicles (slot indices)."""
@@ -351,6 +369,7 @@ class VehicleFleet:
 
         # ---- static constraints: distance to a point where the vehicle must stop
         stop_dist = self._stop_constraints(idx, lane, s, v, half, crosswalk_blocked, crosswalk_people, occupied_extra)
+        stop_dist = np.where(self.ignore_rules[idx], np.inf, stop_dist)
 
         # ---- IDM
         v0 = np.minimum(self.v_max[idx], self.v0_factor[idx] * L.speed_limit[lane])
@@ -365,6 +384,10 @@ class VehicleFleet:
         a_stop = self._idm_interaction(idx, v, np.zeros(idx.size), stop_dist)
         acc = np.minimum(a_free + 0.0, np.minimum(a_free + a_lead, a_free + a_stop))
         acc = np.clip(acc, -MAX_BRAKE, self.a_max[idx])
+        forced = time < self.forced_until[idx]
+        acc = np.where(forced, np.minimum(acc, -self.forced_decel[idx]), acc)
+        frozen = time < self.frozen_until[idx]
+        acc = np.where(frozen, -MAX_BRAKE, acc)
         self.a[idx] = acc
 
         # ---- integrate
@@ -530,7 +553,12 @@ class VehicleFleet:
                                                 int(self.lights.lane_state[self.lane[i]]), bool(self.stopped_at_sign[i])))
                 self.lane[i] = nl
                 self.next_lane[i] = self.next_lane2[i]
-                self.next_lane2[i] = self._pick_successor(self.next_lane[i]) if self.next_lane[i] >= 0 else -1
+                path = self.paths.get(int(i))
+                if path:
+                    self.next_lane2[i] = path.pop(0)
+                else:
+                    self.paths.pop(int(i), None)
+                    self.next_lane2[i] = self._pick_successor(self.next_lane[i]) if self.next_lane[i] >= 0 else -1
                 self.prev_lane[i] = -1
                 self.lat[i] = 0.0
                 self.stopped_at_sign[i] = False
@@ -541,7 +569,8 @@ class VehicleFleet:
 
     def _lane_changes(self, idx, order, skey, s_lane, e_s, e_half, e_v) -> None:
         L = self.lanes
-        sel = ((self.uid[idx] + self.frame // 2) % 10 == 0)
+        sel = ((self.uid[idx] + self.frame // 2) % 10 == 0) & ~self.ignore_rules[idx]
+        sel &= np.array([int(i) not in self.paths for i in idx], bool) if self.paths else True
         sel &= (self.kind[idx] != Kind.CYCLIST) & (self.prev_lane[idx] < 0) & ~self.is_connector[self.lane[idx]]
         sel &= (L.length[self.lane[idx]] - self.s[idx] > 35.0) & (self.s[idx] > 8.0)
         for k in np.flatnonzero(sel):

@@ -7,7 +7,8 @@
 * ``sensor.camera.semantic_segmentation``: H×W×4 uint8 BGRA with the tag in
   the red channel (index 2), as CARLA's raw output.
 
-Encoders are njit (one pass, no temporaries); decoders are vectorised numpy.
+Encoders and the (H, W, 4) depth decoder are njit (one pass, no temporaries);
+other decoders are vectorised numpy.
 """
 from __future__ import annotations
 
@@ -33,7 +34,8 @@ DEPTH_SCALE: int = 256**3 - 1
 
 
 @njit(cache=True)
-def _encode_depth(depth, out):
+def _encode_depth(depth, out32):
+    """Planar depth [m] → packed little-endian BGRA words (B = high byte of the 24-bit code, R = low)."""
     h, w = depth.shape
     k = DEPTH_SCALE / DEPTH_FAR_M
     for j in range(h):
@@ -43,11 +45,19 @@ def _encode_depth(depth, out):
                 d = 0.0
             elif d > DEPTH_FAR_M:
                 d = DEPTH_FAR_M
-            v = np.int64(d * k + 0.5)
-            out[j, i, 0] = (v >> 16) & 255  # B
-            out[j, i, 1] = (v >> 8) & 255  # G
-            out[j, i, 2] = v & 255  # R
-            out[j, i, 3] = 255
+            v = np.uint32(d * k + 0.5)
+            out32[j, i] = (v >> np.uint32(16)) | (v & np.uint32(0xFF00)) | ((v & np.uint32(0xFF)) << np.uint32(16)) \
+                | np.uint32(0xFF000000)
+
+
+@njit(cache=True)
+def _decode_depth(bgra, out):
+    h, w = out.shape
+    k = DEPTH_FAR_M / DEPTH_SCALE
+    for j in range(h):
+        for i in range(w):
+            code = np.int64(bgra[j, i, 2]) + 256 * np.int64(bgra[j, i, 1]) + 65536 * np.int64(bgra[j, i, 0])
+            out[j, i] = code * k
 
 
 @njit(cache=True)
@@ -72,7 +82,7 @@ def encode_depth(depth_m: np.ndarray) -> np.ndarray:
     out = np.empty(depth_m.shape + (4,), np.uint8)
     if depth_m.dtype not in (np.float32, np.float64):
         depth_m = depth_m.astype(np.float64)
-    _encode_depth(depth_m, out)
+    _encode_depth(depth_m, out.view(np.uint32).reshape(depth_m.shape))
     return out
 
 
@@ -81,6 +91,10 @@ def decode_depth(bgra: np.ndarray) -> np.ndarray:
     bgra = np.asarray(bgra)
     if bgra.dtype != np.uint8 or bgra.shape[-1] < 3:
         raise ValueError(f"expected uint8 BGRA/BGR image, got {bgra.dtype} {bgra.shape}")
+    if bgra.ndim == 3:
+        out = np.empty(bgra.shape[:2], np.float32)
+        _decode_depth(bgra, out)
+        return out
     code = (bgra[..., 2].astype(np.int64) + 256 * bgra[..., 1].astype(np.int64)
             + 65536 * bgra[..., 0].astype(np.int64))
     return (code * (DEPTH_FAR_M / DEPTH_SCALE)).astype(np.float32)

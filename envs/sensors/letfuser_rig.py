@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
+import cv2
 import numpy as np
 
-from envs.sensors.carla_format import decode_depth, decode_semantic
+from envs.sensors.carla_format import decode_depth
 from envs.sensors.specs import SensorSpec, parse_sensor_specs
 
 __all__ = [
@@ -83,53 +84,52 @@ def strip_crop(width: int = LETFUSER_CAMERA_WIDTH, strip_width: int = LETFUSER_S
     return excess // 2
 
 
-def _assemble(left: np.ndarray, front: np.ndarray, right: np.ndarray, strip_width: int) -> np.ndarray:
+def _crops(left: np.ndarray, front: np.ndarray, right: np.ndarray, strip_width: int) -> list[np.ndarray]:
+    """The three views kept in the strip (left's right part, front, right's left part)."""
     if not (left.shape == front.shape == right.shape):
         raise ValueError(f"camera images differ in shape: {left.shape}, {front.shape}, {right.shape}")
     c = strip_crop(front.shape[1], strip_width)
-    return np.concatenate([left[:, c:], front, right[:, : right.shape[1] - c]], axis=1)
+    return [left[:, c:], front, right[:, : right.shape[1] - c]]
 
 
 def rgb_strip(left: np.ndarray, front: np.ndarray, right: np.ndarray,
               strip_width: int = LETFUSER_STRIP_WIDTH) -> np.ndarray:
     """(H, 768, 3) RGB uint8 strip from (H, W, 4) BGRA camera data or (H, W, 3) RGB arrays."""
-    imgs = []
-    for a in (left, front, right):
-        a = np.asarray(a)
+    arrs = [np.asarray(a) for a in (left, front, right)]
+    for a in arrs:
         if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] not in (3, 4):
             raise ValueError(f"rgb camera image must be (H, W, 4) BGRA or (H, W, 3) RGB uint8, got {a.dtype} {a.shape}")
-        imgs.append(a[:, :, 2::-1] if a.shape[2] == 4 else a)
-    return np.ascontiguousarray(_assemble(*imgs, strip_width))
+    parts = [cv2.cvtColor(np.ascontiguousarray(a), cv2.COLOR_BGRA2RGB) if a.shape[2] == 4 else a
+             for a in _crops(*arrs, strip_width)]
+    return np.concatenate(parts, axis=1)
 
 
 def depth_strip(left: np.ndarray, front: np.ndarray, right: np.ndarray,
                 strip_width: int = LETFUSER_STRIP_WIDTH) -> np.ndarray:
     """(H, 768) float32 depth [m] from (H, W, 4) uint8 CARLA-encoded depth or (H, W) float metres."""
-    imgs = []
-    for a in (left, front, right):
-        a = np.asarray(a)
+    parts = []
+    for a in _crops(*(np.asarray(a) for a in (left, front, right)), strip_width):
         if a.ndim == 3 and a.dtype == np.uint8 and a.shape[2] in (3, 4):
-            imgs.append(decode_depth(a))
+            parts.append(decode_depth(a))
         elif a.ndim == 2:
-            imgs.append(a.astype(np.float32, copy=False))
+            parts.append(a.astype(np.float32, copy=False))
         else:
             raise ValueError(f"depth image must be (H, W, 4) uint8 BGRA or (H, W) metres, got {a.dtype} {a.shape}")
-    return np.ascontiguousarray(_assemble(*imgs, strip_width), np.float32)
+    return np.concatenate(parts, axis=1)
 
 
 def semantic_strip(left: np.ndarray, front: np.ndarray, right: np.ndarray,
                    strip_width: int = LETFUSER_STRIP_WIDTH) -> np.ndarray:
     """(H, 768) uint8 tags from (H, W, 4) BGRA CARLA semantic images (tag in R) or (H, W) tags."""
-    imgs = []
-    for a in (left, front, right):
-        a = np.asarray(a)
+    parts = []
+    for a in _crops(*(np.asarray(a) for a in (left, front, right)), strip_width):
         if a.ndim == 3 and a.dtype == np.uint8 and a.shape[2] in (3, 4):
-            imgs.append(decode_semantic(a))
+            parts.append(a[:, :, 2])
         elif a.ndim == 2:
-            imgs.append(a.astype(np.uint8, copy=False))
+            parts.append(a.astype(np.uint8, copy=False))
         else:
             raise ValueError(f"semantic image must be (H, W, 4) uint8 BGRA or (H, W) tags, got {a.dtype} {a.shape}")
-    return np.ascontiguousarray(_assemble(*imgs, strip_width), np.uint8)
+    return np.concatenate(parts, axis=1)
 
 
 _BUILDERS = {"rgb": rgb_strip, "depth": depth_strip, "semantic": semantic_strip,

@@ -130,6 +130,10 @@ def _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
     ib0, ib1 = _pixel_range(min(u0, min(u1, u2)), max(u0, max(u1, u2)), width)
     if j0 > j1 or ib0 > ib1:
         return
+    # the tiles this triangle may write to need their farthest depth recomputed before the next test
+    for ty in range(j0 >> TILE_SHIFT, (j1 >> TILE_SHIFT) + 1):
+        for tx in range(ib0 >> TILE_SHIFT, (ib1 >> TILE_SHIFT) + 1):
+            tile_dirty[ty, tx] = 1
     t0, a0u, a0v, k0 = _edge_setup(u0, v0, u1, v1, u2, v2)
     t1, a1u, a1v, k1 = _edge_setup(u1, v1, u2, v2, u0, v0)
     t2, a2u, a2v, k2 = _edge_setup(u2, v2, u0, v0, u1, v1)
@@ -161,9 +165,6 @@ def _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
                 i1 = min(i1, math.floor(xb - 0.5))
         if i0 > i1:
             continue
-        ty = j >> TILE_SHIFT
-        for tx in range(i0 >> TILE_SHIFT, (i1 >> TILE_SHIFT) + 1):
-            tile_dirty[ty, tx] = 1
         w = wa * (i0 + 0.5) + wb * y + wc
         for i in range(i0, i1 + 1):
             wold = wbuf[j, i]

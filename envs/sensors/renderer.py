@@ -7,6 +7,11 @@ Typical use::
     out = cams.render_mounts(ego, mounts, boxes, lighting)
     out.bgra[k], out.depth[k], out.semantic[k]       # camera k, aligned pixel for pixel
 
+Pixel (i, j) (column i, row j) samples the ray through its centre
+(i + 0.5, j + 0.5) with CARLA's intrinsics fx = fy = W / (2 tan(fov/2)),
+cx = W/2, cy = H/2, as a GPU rasteriser does; planar depth at row j of a
+level camera at height h over flat ground is h·fy / (j + 0.5 − cy).
+
 Not thread-safe: a :class:`PreparedScene` and a :class:`CameraRenderer` hold
 scratch buffers; use one per worker process.
 """
@@ -40,7 +45,13 @@ class PreparedScene:
     Faces are gathered into contiguous float64 vertex triples, reordered by
     grid cell for memory locality, given unit normals, and bucketed into a 2D
     grid of ``cell_size`` metres: a face is listed in every cell its xy
-    bounding box overlaps.
+    bounding box overlaps. Per cell, faces wider than a cell come first (each
+    tested on its own for occlusion); the bounds of the union of the other
+    faces let the renderer skip them together when that volume is hidden.
+    Preparing a 75k-face town takes about 0.1 s.
+
+    Decal layers must be <= 127 (the layer shares the z-buffer key with the
+    triangle id).
 
     Args:
         mesh: the static world (world frame, metres).
@@ -192,8 +203,10 @@ class CameraRenderer:
         scene: the prepared static world.
         width, height: image size [px], 1..4096.
         fov: horizontal field of view [deg], in (0, 180).
-        view_range: faces and boxes farther than this (xy distance from the
-            camera to their grid cell / bounding circle) are not drawn [m].
+        view_range: culling radius [m]: a static face is drawn when any grid
+            cell it overlaps comes within ``view_range`` (plus half a cell
+            diagonal) of the camera in xy and inside its frustum wedge, and
+            then drawn whole; a box when its footprint circle does.
         near: near clipping plane [m].
         decal_tolerance: relative inverse-depth tolerance within which a
             higher decal layer wins over a coplanar lower one.
@@ -225,7 +238,8 @@ class CameraRenderer:
         self.occlusion_culling = bool(occlusion_culling)
         self._wbuf = np.empty((self.height, self.width), np.float32)
         self._kbuf = np.empty((self.height, self.width), np.int32)
-        tiles = ((self.height + (1 << TILE_SHIFT) - 1) >> TILE_SHIFT, (self.width + (1 << TILE_SHIFT) - 1) >> TILE_SHIFT)
+        t = (1 << TILE_SHIFT) - 1
+        tiles = ((self.height + t) >> TILE_SHIFT, (self.width + t) >> TILE_SHIFT)
         self._tile_minw = np.empty(tiles, np.float32)
         self._tile_dirty = np.empty(tiles, np.uint8)
         self._alloc_tri(scene.n_faces + 12 * 256)
@@ -254,6 +268,9 @@ class CameraRenderer:
                 forward, right, up in world coordinates).
             boxes: the dynamic boxes of this frame (vehicles, walkers, lamps).
             lighting: frame lighting (default :data:`DEFAULT_LIGHTING`).
+
+        Returns:
+            Freshly allocated images (the caller may keep or modify them).
         """
         positions = np.asarray(positions, np.float64).reshape(-1, 3)
         rotations = np.asarray(rotations, np.float64).reshape(-1, 3, 3)

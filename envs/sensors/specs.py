@@ -322,7 +322,8 @@ def check_sensor_limits(
             r = math.sqrt(s.mount.x ** 2 + s.mount.y ** 2 + s.mount.z ** 2)
             if r > max_mount_radius:
                 raise _err(repr(s.id), s.type, "x",
-                           f"mount (x, y, z) is {r:.2f} m from the vehicle origin; at most {max_mount_radius} m allowed")
+                           f"mount (x, y, z) is {r:.2f} m from the vehicle origin; "
+                           f"at most {max_mount_radius} m allowed")
     for t, n in counts.items():
         if t in max_per_type and n > max_per_type[t]:
             raise SensorSpecError(f"too many {t}: {n} requested, at most {max_per_type[t]} allowed")

@@ -366,7 +366,8 @@ def _dynamic_boxes(rng, blocks, pitch, ego, n_vehicles, n_pedestrians, n_cyclist
         y = ego.y + rng.uniform(-radius, radius)
         u, v = x % pitch, y % pitch
         du, dv = min(u, pitch - u), min(v, pitch - v)  # distance to the nearest street centre lines
-        on_walk = (ROAD_HALF + 0.5 < du < ROAD_HALF + SIDEWALK - 0.5) or (ROAD_HALF + 0.5 < dv < ROAD_HALF + SIDEWALK - 0.5)
+        walk_lo, walk_hi = ROAD_HALF + 0.5, ROAD_HALF + SIDEWALK - 0.5
+        on_walk = (walk_lo < du < walk_hi) or (walk_lo < dv < walk_hi)
         if not on_walk or min(du, dv) < ROAD_HALF + 0.5:
             continue
         col = rng.integers(30, 220, 3)

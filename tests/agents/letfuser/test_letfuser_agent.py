@@ -116,7 +116,7 @@ def test_strip_assembly() -> None:
     for pos, value in (("left", 10), ("front", 20), ("right", 30)):
         img = np.zeros((160, 320, 4), np.uint8)
         img[..., 0] = value  # blue
-        img[..., 2] = np.arange(320, dtype=np.uint8)[None, :] % 256  # red = camera column
+        img[..., 2] = (np.arange(320) % 256).astype(np.uint8)[None, :]  # red = camera column
         data[f"rgb_{pos}"] = (0, img)
         depth = np.zeros((160, 320))
         depth[:, :] = value + np.arange(320)[None, :] / 100.0
@@ -124,7 +124,7 @@ def test_strip_assembly() -> None:
     rgb = rgb_strip(data)
     assert rgb.shape == (160, 768, 3)
     assert (rgb[0, :224, 2] == 10).all() and (rgb[0, 224:544, 2] == 20).all() and (rgb[0, 544:, 2] == 30).all()
-    assert rgb[0, 0, 0] == 96 and rgb[0, 223, 0] == 255  # left keeps its right 224 columns
+    assert rgb[0, 0, 0] == 96 and rgb[0, 223, 0] == 319 % 256  # left keeps its right 224 columns
     assert rgb[0, 224, 0] == 0 and rgb[0, 543, 0] == 63  # front keeps all (319 % 256)
     assert rgb[0, 544, 0] == 0 and rgb[0, 767, 0] == 223  # right keeps its left 224
     d = depth_strip(data)

@@ -355,3 +355,27 @@ def test_sky_gradient_from_horizon_to_zenith(cam320):
     assert out.semantic[0, 0, 0] == Tag.SKY
     assert top[2] < low[2] and top[0] > 150  # bluer, darker red up high
     assert abs(low[2] - 200) < 15  # near the horizon colour
+
+
+def test_empty_scene_is_all_sky():
+    from envs.world.geometry import Mesh
+
+    out = CameraRenderer(PreparedScene(Mesh.empty()), 64, 32, 90.0).render_mounts(ORIGIN, [Mount(z=2.0)])
+    assert np.all(out.semantic == Tag.SKY) and np.all(out.depth == 1000.0) and np.all(out.bgra[..., 3] == 255)
+
+
+def test_renderer_rejects_bad_cameras(ground_scene):
+    with pytest.raises(ValueError, match="resolution"):
+        CameraRenderer(ground_scene, 0, 160, 60.0)
+    with pytest.raises(ValueError, match="fov"):
+        CameraRenderer(ground_scene, 320, 160, 180.0)
+
+
+def test_ego_pitch_tilts_the_cameras(cam320):
+    """A nose-up ego (pitch > 0) moves the horizon down in a level-mounted camera."""
+    from envs.sensors.kinematics import EgoKinematics
+
+    flat = cam320.render_mounts(EgoKinematics(0, 0, 0, 0), [RIG[1]])
+    up = cam320.render_mounts(EgoKinematics(0, 0, 0, 0, pitch=math.radians(5.0)), [RIG[1]])
+    first_ground = lambda o: int(np.argmax(o.semantic[0, :, int(CX)] != Tag.SKY))  # noqa: E731
+    assert first_ground(up) > first_ground(flat) + 15

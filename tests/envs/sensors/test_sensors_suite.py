@@ -97,3 +97,19 @@ def test_lidar_hits_a_wall_at_its_distance():
     a0 = np.degrees(np.arctan2(*suite5.read(EgoKinematics(0, 0, 0, 0), None, 0)["lidar"][1][:, 1::-1].T)) % 360
     a1 = np.degrees(np.arctan2(*suite5.read(EgoKinematics(0, 0, 0, 0), None, 1)["lidar"][1][:, 1::-1].T)) % 360
     assert a0.max() < 90.5 and a1.min() > 89.5 and a1.max() < 180.5
+
+
+def test_cameras_share_passes_by_mount_and_intrinsics(town_scene):
+    base = {"x": 1.3, "y": 0.0, "z": 2.3, "roll": 0.0, "pitch": 0.0, "yaw": 0.0, "width": 64, "height": 32, "fov": 90}
+    specs = [
+        {**base, "type": "sensor.camera.rgb", "id": "a"},
+        {**base, "type": "sensor.camera.depth", "id": "b"},
+        {**base, "type": "sensor.camera.semantic_segmentation", "id": "c"},
+        {**base, "type": "sensor.camera.rgb", "id": "d", "yaw": 90.0},
+        {**base, "type": "sensor.camera.rgb", "id": "e", "width": 128},
+    ]
+    suite = SensorSuite(specs, town_scene)
+    assert suite.n_render_passes == 3
+    data = suite.read(EgoKinematics(250.0, 250.0, 0.0, 0.0), None, 3)
+    assert data["e"][1].shape == (32, 128, 4) and data["d"][1].shape == (32, 64, 4)
+    assert data["a"][1] is not data["d"][1]

@@ -1,0 +1,220 @@
+"""One route: environment + agent + criteria, tick by tick.
+
+The harness drives the same :class:`envs.driving_env.DrivingEnv` that a
+Gymnasium user drives, with the agent's sensor list. Faults inside the agent
+are recorded as the leaderboard records them and never escape:
+
+* constructor / ``setup`` / ``sensors()`` raise → ``Failed - Agent couldn't be set up`` (DS 0);
+* invalid sensor list → ``Failed - Agent's sensors were invalid`` (the run stops: ``Rejected``);
+* ``run_step`` raises, returns NaN or out-of-range controls, or takes longer than
+  the agent timeout → ``Failed - Agent crashed`` with the reason in the record;
+* the simulator itself fails → ``Failed - Simulation crashed`` (the run stops: ``Crashed``).
+"""
+from __future__ import annotations
+
+import concurrent.futures
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from agents.base import Location, RoadOption, Rotation, Transform, VehicleControl
+from envs.driving_env import DrivingEnv, RouteSpec
+from envs.sensors import gnss_from_location
+from letfuser_bench.agent_loader import instantiate_agent
+from letfuser_bench.routes import PlannedRoute
+from letfuser_bench.scoring.criteria import RouteMonitor
+from letfuser_bench.scoring.rules import RuleSet, get_ruleset
+from letfuser_bench.scoring.statistics import Failure, build_route_record, route_status
+
+__all__ = ["RouteJob", "RouteOutcome", "run_route", "route_seed", "global_plans"]
+
+
+@dataclass(frozen=True)
+class RouteJob:
+    """Everything needed to run one route (picklable, for worker processes).
+
+    Attributes:
+        index: record index (route position × repetitions + repetition).
+        route: the planned route.
+        agent_spec: canonical agent spec (resolved again in workers).
+        agent_config: path handed to the agent's constructor.
+        scenario: '1WN' or '1WA'.
+        seed: run seed; repetition: repetition number.
+        ruleset, sensor_track: rule-set and sensor-track names.
+        agent_timeout: seconds one ``run_step`` may take [s].
+        record_dir: folder for an MP4 of the composite view, or None.
+    """
+
+    index: int
+    route: PlannedRoute
+    agent_spec: str
+    agent_config: str
+    scenario: str
+    seed: int
+    repetition: int
+    ruleset: str = "lb1"
+    sensor_track: str = "lb1"
+    agent_timeout: float = 60.0
+    record_dir: str | None = None
+
+
+@dataclass
+class RouteOutcome:
+    """The record of a route and what the run should do next."""
+
+    record: dict[str, Any]
+    sensors: list[dict[str, Any]] = field(default_factory=list)
+    stop_run: bool = False  # invalid sensors or a simulator crash end the evaluation
+    error: str = ""
+    wall_time: float = 0.0
+    sim_time: float = 0.0
+
+
+def route_seed(seed: int, index: int, repetition: int) -> int:
+    """Seed of one route run, derived from the run seed, the route index and the repetition."""
+    return int(np.random.SeedSequence([int(seed), int(index), int(repetition)]).generate_state(1)[0])
+
+
+def global_plans(route) -> tuple[list[tuple[dict[str, float], RoadOption]], list[tuple[Transform, RoadOption]]]:
+    """The route downsampled to about one point per 50 m, as GPS and world entries."""
+    from envs.world.routing import downsample_indices
+
+    gps, world = [], []
+    for k in downsample_indices(route):
+        x, y = float(route.points[k, 0]), float(route.points[k, 1])
+        opt = RoadOption(int(route.options[k]))
+        lat, lon, alt = gnss_from_location(x, y, 0.0)
+        gps.append(({"lat": lat, "lon": lon, "z": alt}, opt))
+        world.append((Transform(Location(x, y, 0.0), Rotation(0.0, float(np.degrees(route.yaw[k])), 0.0)), opt))
+    return gps, world
+
+
+def _record(job: RouteJob, rules: RuleSet, status: str, rc: float, events, length: float, game: float,
+            system: float) -> dict[str, Any]:
+    return build_route_record(index=job.index, route_id=job.route.id, status=status, route_completion=rc,
+                              events=events, route_length_m=length, duration_game_s=game,
+                              duration_system_s=system, ruleset=rules)
+
+
+def run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] | None = None) -> RouteOutcome:
+    """Run one route with a fresh agent; never raises for agent faults."""
+    rules = get_ruleset(job.ruleset)
+    t_start = time.perf_counter()
+    length = job.route.dense.length
+    setup = instantiate_agent(agent_cls, job.agent_config, sensor_track=job.sensor_track)
+    if not setup.ok:
+        rec = _record(job, rules, setup.status, 0.0, [], length, 0.0, time.perf_counter() - t_start)
+        rec["meta"]["agent_error"] = setup.error
+        return RouteOutcome(rec, stop_run=setup.status == Failure.SENSORS_INVALID.status, error=setup.error)
+    agent = setup.agent
+    env = None
+    monitor = None
+    failure: Failure | None = None
+    error = ""
+    writer = None
+    executor = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="agent")
+    try:
+        try:
+            env = DrivingEnv(town=job.route.town, scenario=job.scenario,
+                             route=RouteSpec(job.route.dense, list(job.route.events), job.route.id),
+                             sensors=setup.sensors, observation="sensors")
+            obs, info = env.reset(seed=route_seed(job.seed, job.index, job.repetition))
+        except Exception as exc:  # noqa: BLE001 - the simulator failed
+            rec = _record(job, rules, Failure.SIMULATION_CRASHED.status, 0.0, [], length, 0.0,
+                          time.perf_counter() - t_start)
+            rec["meta"]["error"] = f"{type(exc).__name__}: {exc}"
+            return RouteOutcome(rec, stop_run=True, error=traceback.format_exc())
+        gps, world_plan = global_plans(env.route)
+        try:
+            agent.set_global_plan(gps, world_plan)
+            if hasattr(agent, "set_privileged"):
+                agent.set_privileged(env.world, env.route)
+        except Exception as exc:  # noqa: BLE001 - agent code
+            failure, error = Failure.AGENT_CRASHED, f"{type(exc).__name__}: {exc}"
+        monitor = RouteMonitor(env.world, env.route, rules)
+        if job.record_dir is not None:
+            writer = _VideoWriter(Path(job.record_dir) / f"route_{job.index:03d}_{job.route.id}.mp4")
+        while failure is None and not monitor.done:
+            input_data = info["input_data"]
+            future = executor.submit(agent.run_step, input_data, float(env.world.time))
+            try:
+                control = future.result(timeout=job.agent_timeout)
+            except concurrent.futures.TimeoutError:
+                failure, error = Failure.AGENT_CRASHED, f"run_step took longer than the agent timeout ({job.agent_timeout:g} s)"
+                break
+            except Exception as exc:  # noqa: BLE001 - agent code
+                failure = Failure.AGENT_CRASHED
+                error = traceback.format_exception_only(type(exc), exc)[-1].strip()
+                break
+            problem = _control_problem(control)
+            if problem:
+                failure, error = Failure.AGENT_CRASHED, problem
+                break
+            try:
+                obs, _, _, _, info = env.step(np.array([control.steer, control.throttle, control.brake], np.float64))
+            except Exception as exc:  # noqa: BLE001 - the simulator failed
+                rec = _record(job, rules, Failure.SIMULATION_CRASHED.status, monitor.route_completion, monitor.finish(),
+                              length, env.world.time, time.perf_counter() - t_start)
+                rec["meta"]["error"] = f"{type(exc).__name__}: {exc}"
+                return RouteOutcome(rec, stop_run=True, error=traceback.format_exc())
+            collisions = env.last_collisions
+            monitor.update(collisions, env.world.time)
+            if writer is not None:
+                writer.write(env.composite_frame())
+            if progress is not None and env.world.frame % 20 == 0:
+                progress(monitor.route_completion)
+    finally:
+        executor.shutdown(wait=False, cancel_futures=True)
+        try:
+            agent.destroy()
+        except Exception:  # noqa: BLE001 - agent code; the record is what matters
+            pass
+        if writer is not None:
+            writer.close()
+    events = monitor.finish() if monitor is not None else []
+    status = route_status(monitor.completed if monitor else False, events,
+                          failure or (monitor.failure if monitor else None), rules)
+    sim_time = env.world.time if env is not None else 0.0
+    rec = _record(job, rules, status, monitor.route_completion if monitor else 0.0, events, length, sim_time,
+                  time.perf_counter() - t_start)
+    if error:
+        rec["meta"]["agent_error"] = error
+    return RouteOutcome(rec, setup.sensors, error=error, wall_time=time.perf_counter() - t_start, sim_time=sim_time)
+
+
+def _control_problem(control: Any) -> str:
+    """A message naming what is wrong with a control, or '' if it is valid."""
+    if not isinstance(control, VehicleControl):
+        if all(hasattr(control, k) for k in ("steer", "throttle", "brake")):
+            control = VehicleControl(control.steer, control.throttle, control.brake)
+        else:
+            return f"run_step returned {type(control).__name__}, not a VehicleControl"
+    msg = control.validation_error()
+    return f"invalid control: {msg}" if msg else ""
+
+
+class _VideoWriter:
+    """MP4 of the composite view at 20 fps (OpenCV, mp4v)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self._tmp = path.with_suffix(".part.mp4")
+        self._writer = None
+
+    def write(self, frame: np.ndarray) -> None:
+        import cv2
+
+        if self._writer is None:
+            h, w = frame.shape[:2]
+            self._writer = cv2.VideoWriter(str(self._tmp), cv2.VideoWriter_fourcc(*"mp4v"), 20.0, (w, h))
+        self._writer.write(np.ascontiguousarray(frame[:, :, ::-1]))
+
+    def close(self) -> None:
+        if self._writer is not None:
+            self._writer.release()
+            self._tmp.replace(self.path)
