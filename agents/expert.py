@@ -91,13 +91,17 @@ class ExpertAgent(AutonomousAgent):
         delta = float(np.clip(target - speed, 0.0, cfg.max_delta))
         throttle = float(np.clip(self._speed.step(delta), 0.0, cfg.max_throttle))
         brake = target < 0.05
+        brake_amount = 1.0
         if brake:
             steer *= cfg.brake_steer_damping
             throttle = 0.0
+        elif speed > target + 0.5:  # well above the target (e.g. the stop-sign approach cap): brake gently
+            brake, throttle = True, 0.0
+            brake_amount = float(np.clip(0.4 * (speed - target), 0.0, 1.0))
         self.last_info = {"target_speed": target, "light_hazard": light, "stop_sign_hazard": stop,
                           "vehicle_hazard": vehicle, "walker_hazard": walker, "junction": in_junction,
                           "aim": aim.copy(), "angle": angle}
-        return VehicleControl(steer=steer, throttle=throttle, brake=1.0 if brake else 0.0)
+        return VehicleControl(steer=steer, throttle=throttle, brake=brake_amount if brake else 0.0)
 
     # ------------------------------------------------------------------ helpers
     def _advance(self, pos: np.ndarray) -> None:
@@ -156,11 +160,11 @@ class ExpertAgent(AutonomousAgent):
             if lane in self._stopped_at:
                 continue
             d_front = d - half
-            if d_front <= 4.0 and speed < 0.1:
+            if d_front <= 2.4 and speed < 0.1:  # stopped inside the stop sign's trigger area
                 self._stopped_at.add(lane)
                 continue
             if -0.5 < d_front <= 10.0:
-                cap = min(cap, math.sqrt(2.0 * 1.0 * max(d_front - 1.0, 0.0)))
+                cap = min(cap, math.sqrt(2.0 * 1.0 * max(d_front - 0.8, 0.0)))
         return cap
 
     def _actor_hazards(self, in_junction: bool, forecast_speed: float) -> tuple[bool, bool]:

@@ -1,8 +1,8 @@
 """Speed and memory of the LeTFuser networks and agent on this machine's CPU.
 
 For each model config ("paper", "lite") it prints: parameters; forward
-latency at batch 1 (median of ``--runs`` after ``--warmup``, under
-``torch.inference_mode``); one training step at batch ``--train-batch``
+latency at batch 1 on a synthetic scene (median of ``--runs`` after
+``--warmup``, under ``torch.inference_mode``); one training step at batch ``--train-batch``
 (forward + multi-task loss + backward + AdamW step; time and peak RSS growth,
 measured in a fresh child process so that each figure stands alone); and the
 agent's full ``run_step`` on synthetic sensor data, with its overhead beyond
@@ -42,10 +42,17 @@ AGENT_OVERHEAD_TARGET_MS = 2.0
 
 
 def _inputs(batch: int, seed: int = 0) -> tuple[torch.Tensor, ...]:
+    """Model inputs from the synthetic scene (noisy ground under sky, ground-plane depth)."""
+    from agents.letfuser.sensors import depth_strip, rgb_strip
+    from agents.letfuser.synthetic import synthetic_input_data
+
     g = torch.Generator().manual_seed(seed)
+    frames = [synthetic_input_data(seed=seed + i) for i in range(batch)]
+    rgb = torch.stack([torch.from_numpy(rgb_strip(f)).permute(2, 0, 1) for f in frames]).float()
+    depth = torch.stack([torch.from_numpy(depth_strip(f)) for f in frames]).unsqueeze(1)
     return (
-        torch.rand(batch, 3, 160, 768, generator=g) * 255.0,
-        torch.rand(batch, 1, 160, 768, generator=g) * 60.0,
+        rgb.contiguous(),
+        depth,
         torch.randn(batch, 2, generator=g) * 10.0,
         torch.rand(batch, 1, generator=g) * 5.0,
         torch.randint(0, 6, (batch,), generator=g),

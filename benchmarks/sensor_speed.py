@@ -87,14 +87,61 @@ def synthetic_scene(frames: int, seed: int) -> BenchScene:
 
 
 def load_town_scene(name: str, frames: int, seed: int) -> BenchScene:
-    """=== FULL-ENV PART (for the lead): a real town and its traffic. ===
+    """A real town with 1WN traffic: the expert drives the first ``frames`` ticks of a route
+    that crosses a busy signalised junction; egos and dynamic boxes of each tick are recorded."""
+    from agents.expert import ExpertAgent
+    from envs.driving_env import DrivingEnv
+    from envs.world.routing import plan_route
 
-    Build ``name`` with ``envs.world`` (its ``town.mesh``), pick a route, and
-    return the ego states of ``frames`` consecutive ticks plus a callable
-    giving each tick's dynamic BoxSet (vehicles, walkers, cyclists,
-    traffic-light lamps), e.g. by stepping ``DrivingEnv`` with the expert.
-    """
-    raise SystemExit(f"--town {name}: not wired yet; fill in load_town_scene() in {__file__}")
+    env = DrivingEnv(town=name, scenario="1WN", sensors=[{"type": "sensor.speedometer", "id": "speed"}],
+                     observation="sensors", route=_busy_route(name, plan_route))
+    env.reset(seed=seed)
+    agent = ExpertAgent("")
+    agent.set_privileged(env.world, env.route)
+    egos, boxes = [], []
+    for _ in range(frames):
+        egos.append(env.kinematics())
+        boxes.append(env.world.boxes())
+        c = agent.run_step({}, env.world.time)
+        env.step(np.array([c.steer, c.throttle, c.brake]))
+    return BenchScene(f"{name} (1WN traffic, junction J2_2)", env.town.mesh, egos, lambda k: boxes[k])
+
+
+def _busy_route(name: str, plan_route) -> np.ndarray:
+    from envs.world.town import make_town
+
+    town = make_town(name)
+    j = next((j for j in town.graph.junctions if j.name == "J2_2"), town.graph.junctions[0])
+    return plan_route(town, np.array([j.pos + [-1.75, 60.0], j.pos + [-1.75, -60.0]]))
+
+
+def full_env_rates(town: str, steps: int, seed: int) -> tuple[float, float]:
+    """(our env steps/s with the LeTFuser rig and 1WN traffic, stock intersection-v1 steps/s)."""
+    import gymnasium as gym
+    import highway_env  # noqa: F401
+    from envs.driving_env import DrivingEnv
+
+    env = DrivingEnv(town=town, scenario="1WN", route=_busy_route(town, __import__("envs.world.routing", fromlist=["plan_route"]).plan_route))
+    env.reset(seed=seed)
+    a = np.array([0.0, 0.3, 0.0], np.float32)
+    for _ in range(5):
+        env.step(a)
+    t = time.perf_counter()
+    for k in range(steps):
+        _, _, term, trunc, _ = env.step(a if k % 40 < 30 else np.array([0.0, 0.0, 1.0], np.float32))
+        if term or trunc:
+            env.reset(seed=seed)
+    ours = steps / (time.perf_counter() - t)
+    stock = gym.make("intersection-v1", config={"action": {"type": "ContinuousAction"}})
+    stock.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    n = max(steps // 10, 20)
+    t = time.perf_counter()
+    for _ in range(n):
+        _, _, term, trunc, _ = stock.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        if term or trunc:
+            stock.reset(seed=int(rng.integers(1 << 30)))
+    return ours, n / (time.perf_counter() - t)
 
 
 def _best_rate(fn: Callable[[int], object], frames: int, repeat: int) -> tuple[float, float]:
@@ -129,6 +176,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--view-range", type=float, default=150.0, help="camera culling radius [m]")
     ap.add_argument("--no-pin", action="store_true", help="do not pin the process to one CPU")
+    ap.add_argument("--env-steps", type=int, default=400, help="full-env steps measured (real towns)")
     args = ap.parse_args(argv)
 
     import numba
@@ -168,6 +216,12 @@ def main(argv: list[str] | None = None) -> int:
     data = suite.read(egos[0], box_cache[0], 0, lighting)
     wall, cpu = _best_rate(lambda k: strips_from_input_data(data), min(n, 100), args.repeat)
     print(_line("strip builds (rgb + depth 160x768 from input_data)", wall, cpu))
+    if args.town != "synthetic":
+        ours, stock = full_env_rates(args.town, args.env_steps, args.seed)
+        print(f"full env steps (LeTFuser rig + 1WN traffic, {args.town}): {ours:7.1f}/s wall "
+              f"({ours / 20.0:.1f}x real time at 20 Hz)")
+        print(f"stock highway-env intersection-v1 steps (ContinuousAction, random): {stock:7.1f}/s wall; "
+              f"ours / stock = {ours / stock:.1f}")
     return 0
 
 

@@ -44,8 +44,8 @@ from envs.actors.ego import EgoState
 from envs.actors.traffic import TrafficDensity
 from envs.scenarios.base import ScenarioEvent, check_scenario
 from envs.sensors import (
-    LETFUSER_RIG_WITH_SEMANTICS_DICTS, EgoKinematics, Lighting, PreparedScene, SensorSuite, gnss_from_location,
-    random_lighting,
+    LETFUSER_RIG_WITH_SEMANTICS_DICTS, EgoKinematics, Lighting, PreparedScene, SensorSuite, compass_from_yaw,
+    gnss_from_location, random_lighting,
 )
 from envs.sensors.letfuser_rig import build_strip
 from envs.sensors.specs import CameraSpec, GnssSpec, ImuSpec, LidarSpec, SpeedometerSpec
@@ -295,6 +295,8 @@ class DrivingEnv(gym.Env):
         return data
 
     def _observe(self) -> dict[str, Any]:
+        if self.observation_mode == "letfuser":
+            return self._observe_letfuser()
         data = self.read_sensors()
         if self.observation_mode == "sensors":
             obs = {}
@@ -303,11 +305,19 @@ class DrivingEnv(gym.Env):
                     continue
                 obs[sid] = np.array([value["speed"]], np.float32) if isinstance(value, dict) else value
             return obs
-        f = self._last_frames
+        raise AssertionError("unreachable")
+
+    def _observe_letfuser(self) -> dict[str, Any]:
+        """The default observation, from the raw camera frames (no CARLA encoding needed)."""
+        w = self.world
+        ego = self.kinematics()
+        f = self._rig.render_cameras(ego, w.boxes(), self.lighting)
+        self._last_frames = f
+        self._last_input = {}
         rgb = build_strip("rgb", *(f[f"rgb_{s}"].bgra for s in ("left", "front", "right")))
         depth = build_strip("depth", *(f[f"depth_{s}"].depth for s in ("left", "front", "right")))
-        lat, lon = data["gps"][1][:2]
-        compass = float(data["imu"][1][6])
+        lat, lon, _ = gnss_from_location(ego.x, ego.y, 0.0)
+        compass = compass_from_yaw(ego.yaw)
         target, command = self._target_and_command()
         return {
             "rgb": rgb, "depth": depth.astype(np.float32), "gps": np.array([lat, lon], np.float64),

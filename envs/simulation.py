@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from envs.actors.collision import CollisionClass, Footprints, boxes_overlap
+from envs.actors.collision import CollisionClass, Footprints, boxes_overlap, separation_vector
 from envs.actors.ego import EgoParams, EgoState, EgoVehicle
 from envs.actors.traffic import Traffic, TrafficDensity
 from envs.actors.vehicles import ObstacleEntry
@@ -51,7 +51,7 @@ _KIND_NAMES = {0: "car", 1: "van", 2: "truck", 3: "cyclist"}
 PROP_ID_BASE = 1_000_000  #: ids of scripted props in collision reports
 
 
-@dataclass
+@dataclass(eq=False)
 class Prop:
     """A scripted box placed by a scenario: a parked occluder, a barrier, a crossing cyclist.
 
@@ -137,9 +137,34 @@ class World:
         connector = self.ego_lane if self.ego_lane >= 0 and self.town.lanes.junction[self.ego_lane] >= 0 else -1
         self.traffic.step(DT, self.ego.state.position, obstacles, connector)
         report.collisions = self.ego_collisions()
-        if any(c.cls == CollisionClass.LAYOUT or c.cls == CollisionClass.VEHICLE for c in report.collisions):
-            self.ego.crash_stop(previous)
+        solid = [c for c in report.collisions if c.cls != CollisionClass.PEDESTRIAN]
+        if solid:
+            # the ego stops and is pushed out of what it hit (so it can drive away again)
+            push = np.zeros(2)
+            for corners in self._solid_corners(solid):
+                push += separation_vector(self.ego.corners() + push, corners)
+            norm = float(np.linalg.norm(push))
+            self.ego.crash_stop(push * (1.0 + 0.02 / max(norm, 1e-9)) if norm > 0 else push, DT)
+        del previous
         return report
+
+    def _solid_corners(self, hits: list[Collision]) -> list[np.ndarray]:
+        out = []
+        scenery = self.town.scenery
+        veh = self.traffic.vehicles
+        for c in hits:
+            if c.other_id >= PROP_ID_BASE:
+                p = self.props[c.other_id - PROP_ID_BASE]
+                out.append(box_corners_2d(p.center[None], np.array([p.length]), np.array([p.width]), np.array([p.yaw]))[0])
+            elif c.cls == CollisionClass.LAYOUT:
+                out.append(scenery.collision._corners[c.other_id])
+            else:
+                slot = np.flatnonzero(veh.alive & (veh.uid == c.other_id))
+                if slot.size:
+                    i = slot[0]
+                    out.append(box_corners_2d(np.array([[veh.x[i], veh.y[i]]]), veh.length[i:i + 1], veh.width[i:i + 1],
+                                              veh.yaw[i:i + 1])[0])
+        return out
 
     # ------------------------------------------------------------------ queries
     def _locate_ego(self) -> None:

@@ -10,637 +10,651 @@
         <trigger_point x="120.265" y="168.500" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S2_1" type="S2">
-        <trigger_point x="3.482" y="9.879" z="0.0" yaw="0.0" />
+        <trigger_point x="29.511" y="-1.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="1" town="Town02">
-    <waypoint x="-1.500" y="108.096" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
+    <waypoint x="86.500" y="149.837" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="154.597" y="3.729" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="135.580" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S5_0" type="S5">
-        <trigger_point x="-1.258" y="148.085" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="35.768" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="49.690" y="171.500" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S4_2" type="S4">
-        <trigger_point x="86.500" y="35.939" z="0.0" yaw="0.0" />
+      <scenario name="S6_1" type="S6">
+        <trigger_point x="4.497" y="13.892" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="2" town="Town02">
-    <waypoint x="83.500" y="108.996" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="12.663" y="164.776" z="0.0" pitch="0.0" roll="0.0" yaw="-147.187" />
     <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="168.500" y="39.716" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="146.582" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S3_0" type="S3">
-        <trigger_point x="166.433" y="160.243" z="0.0" yaw="0.0" />
+      <scenario name="S2_0" type="S2">
+        <trigger_point x="2.052" y="149.611" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S3_1" type="S3">
-        <trigger_point x="134.340" y="1.500" z="0.0" yaw="0.0" />
+        <trigger_point x="4.370" y="14.125" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="Jaywalker_2" type="Jaywalker">
+        <trigger_point x="160.974" y="8.050" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="3" town="Town02">
-    <waypoint x="62.498" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
-    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="59.631" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
     <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="162.193" y="160.713" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="168.495" y="144.904" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="Jaywalker_0" type="Jaywalker">
-        <trigger_point x="168.211" y="21.832" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="86.500" y="35.631" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S5_1" type="S5">
-        <trigger_point x="168.500" y="101.817" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_1" type="Jaywalker">
+        <trigger_point x="124.752" y="1.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="4" town="Town02">
-    <waypoint x="133.571" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="14.220" y="0.971" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="128.888" y="168.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
+    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="127.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="56.202" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S6_0" type="S6">
-        <trigger_point x="147.565" y="171.324" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="119.888" y="168.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="171.500" y="120.835" z="0.0" yaw="0.0" />
+      <scenario name="S3_1" type="S3">
+        <trigger_point x="108.872" y="86.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S9_2" type="S9">
-        <trigger_point x="120.465" y="83.500" z="0.0" yaw="0.0" />
+      <scenario name="S6_2" type="S6">
+        <trigger_point x="171.500" y="72.758" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="5" town="Town02">
-    <waypoint x="2.385" y="158.449" z="0.0" pitch="0.0" roll="0.0" yaw="58.716" />
-    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="132.877" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="153.061" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="137.289" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S4_0" type="S4">
-        <trigger_point x="49.752" y="171.500" z="0.0" yaw="0.0" />
+        <trigger_point x="120.061" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="86.500" y="119.877" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_1" type="Jaywalker">
+        <trigger_point x="168.492" y="25.010" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="6" town="Town02">
-    <waypoint x="36.596" y="168.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="-1.500" y="63.049" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="1.500" y="40.311" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="168.500" y="52.830" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S5_0" type="S5">
-        <trigger_point x="10.734" y="163.418" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_0" type="Jaywalker">
+        <trigger_point x="1.500" y="27.311" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S8_1" type="S8">
-        <trigger_point x="50.095" y="86.500" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S4_2" type="S4">
-        <trigger_point x="86.500" y="35.537" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S3_3" type="S3">
-        <trigger_point x="40.168" y="-1.500" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_1" type="Jaywalker">
+        <trigger_point x="109.996" y="1.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="7" town="Town02">
-    <waypoint x="132.578" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
-    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="116.637" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="18.325" y="170.528" z="0.0" pitch="0.0" roll="0.0" yaw="15.168" />
+    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="113.150" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S9_0" type="S9">
-        <trigger_point x="120.578" y="83.500" z="0.0" yaw="0.0" />
+      <scenario name="S6_0" type="S6">
+        <trigger_point x="169.015" y="155.808" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="Jaywalker_1" type="Jaywalker">
-        <trigger_point x="-0.609" y="18.644" z="0.0" yaw="0.0" />
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="49.167" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="8" town="Town02">
-    <waypoint x="42.838" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
-    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="171.500" y="140.878" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="168.500" y="128.932" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
+    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="7.471" y="164.595" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S4_0" type="S4">
-        <trigger_point x="35.838" y="83.500" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_0" type="Jaywalker">
+        <trigger_point x="167.641" y="150.856" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S5_1" type="S5">
-        <trigger_point x="17.626" y="2.835" z="0.0" yaw="0.0" />
+        <trigger_point x="86.500" y="152.377" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S7_2" type="S7">
-        <trigger_point x="83.500" y="49.860" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S6_3" type="S6">
-        <trigger_point x="129.228" y="171.500" z="0.0" yaw="0.0" />
+      <scenario name="S4_2" type="S4">
+        <trigger_point x="35.008" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="9" town="Town02">
-    <waypoint x="32.769" y="-1.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="127.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="126.962" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="132.529" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="4.377" y="14.111" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S3_0" type="S3">
-        <trigger_point x="4.708" y="8.279" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="35.161" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="134.196" y="86.500" z="0.0" yaw="0.0" />
+      <scenario name="S5_1" type="S5">
+        <trigger_point x="1.500" y="34.777" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="Jaywalker_2" type="Jaywalker">
-        <trigger_point x="158.527" y="163.966" z="0.0" yaw="0.0" />
+      <scenario name="S5_2" type="S5">
+        <trigger_point x="83.500" y="20.906" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="10" town="Town02">
-    <waypoint x="86.500" y="136.165" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="1.613" y="23.195" z="0.0" pitch="0.0" roll="0.0" yaw="-84.607" />
+    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="31.877" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="168.500" y="74.000" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S8_0" type="S8">
-        <trigger_point x="86.500" y="120.165" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="35.125" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="34.795" y="83.500" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S3_2" type="S3">
-        <trigger_point x="-1.500" y="126.576" z="0.0" yaw="0.0" />
+      <scenario name="S3_1" type="S3">
+        <trigger_point x="99.566" y="1.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="11" town="Town02">
-    <waypoint x="86.500" y="66.404" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
-    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="10.659" y="6.642" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="23.470" y="-1.422" z="0.0" pitch="0.0" roll="0.0" yaw="175.208" />
+    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="57.349" y="-1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S4_0" type="S4">
-        <trigger_point x="86.500" y="35.404" z="0.0" yaw="0.0" />
+      <scenario name="S5_0" type="S5">
+        <trigger_point x="5.161" y="7.745" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S6_1" type="S6">
-        <trigger_point x="0.745" y="14.735" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S6_2" type="S6">
-        <trigger_point x="11.458" y="167.556" z="0.0" yaw="0.0" />
+      <scenario name="DoubleGreen_1" type="DoubleGreen">
+        <trigger_point x="49.494" y="86.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="12" town="Town02">
-    <waypoint x="86.500" y="64.056" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
-    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="168.500" y="135.891" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
+    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="127.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="152.047" y="167.281" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="50.608" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S4_0" type="S4">
-        <trigger_point x="-1.500" y="49.631" z="0.0" yaw="0.0" />
+        <trigger_point x="120.802" y="168.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="DoubleGreen_1" type="DoubleGreen">
-        <trigger_point x="50.000" y="86.500" z="0.0" yaw="0.0" />
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="134.962" y="86.500" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S3_2" type="S3">
-        <trigger_point x="168.500" y="102.378" z="0.0" yaw="0.0" />
+        <trigger_point x="168.500" y="121.342" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="Jaywalker_3" type="Jaywalker">
+        <trigger_point x="41.350" y="168.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="13" town="Town02">
-    <waypoint x="168.500" y="103.219" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="108.505" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="-1.500" y="138.982" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
+    <waypoint x="170.007" y="153.347" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S3_0" type="S3">
-        <trigger_point x="168.500" y="120.219" z="0.0" yaw="0.0" />
+      <scenario name="S5_0" type="S5">
+        <trigger_point x="0.511" y="154.721" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="1.500" y="120.545" z="0.0" yaw="0.0" />
+      <scenario name="S3_1" type="S3">
+        <trigger_point x="109.575" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="14" town="Town02">
-    <waypoint x="165.078" y="161.976" z="0.0" pitch="0.0" roll="0.0" yaw="-49.334" />
-    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="1.500" y="73.090" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="102.874" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="34.426" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S3_0" type="S3">
-        <trigger_point x="171.330" y="147.501" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_0" type="Jaywalker">
+        <trigger_point x="116.874" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="120.150" y="-1.500" z="0.0" yaw="0.0" />
+      <scenario name="S9_1" type="S9">
+        <trigger_point x="120.164" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="15" town="Town02">
-    <waypoint x="116.564" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="69.173" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="43.917" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="171.500" y="49.259" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S4_0" type="S4">
-        <trigger_point x="120.032" y="168.500" z="0.0" yaw="0.0" />
+        <trigger_point x="50.917" y="1.500" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="83.500" y="49.299" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S5_2" type="S5">
+        <trigger_point x="19.691" y="170.866" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S6_3" type="S6">
+        <trigger_point x="111.646" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="16" town="Town02">
-    <waypoint x="146.717" y="171.407" z="0.0" pitch="0.0" roll="0.0" yaw="-4.792" />
-    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="127.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="171.500" y="54.013" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="171.500" y="31.289" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="152.739" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S6_0" type="S6">
-        <trigger_point x="161.870" y="4.832" z="0.0" yaw="0.0" />
+      <scenario name="S2_0" type="S2">
+        <trigger_point x="169.942" y="16.466" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S8_1" type="S8">
-        <trigger_point x="83.500" y="50.001" z="0.0" yaw="0.0" />
+      <scenario name="S2_1" type="S2">
+        <trigger_point x="19.269" y="86.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="17" town="Town02">
-    <waypoint x="5.600" y="12.088" z="0.0" pitch="0.0" roll="0.0" yaw="-55.992" />
-    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="168.500" y="109.087" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="114.793" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
+    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="155.959" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S3_0" type="S3">
-        <trigger_point x="21.063" y="1.915" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="83.500" y="134.793" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S2_1" type="S2">
-        <trigger_point x="168.219" y="21.873" z="0.0" yaw="0.0" />
+      <scenario name="S5_1" type="S5">
+        <trigger_point x="134.163" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="18" town="Town02">
-    <waypoint x="86.500" y="127.661" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
-    <waypoint x="127.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="21.530" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="127.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="55.798" y="168.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="49.607" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S4_0" type="S4">
-        <trigger_point x="119.531" y="-1.500" z="0.0" yaw="0.0" />
+        <trigger_point x="35.092" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="Jaywalker_1" type="Jaywalker">
-        <trigger_point x="154.103" y="166.492" z="0.0" yaw="0.0" />
+      <scenario name="S3_1" type="S3">
+        <trigger_point x="1.500" y="36.710" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S4_2" type="S4">
+        <trigger_point x="49.597" y="1.500" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S2_3" type="S2">
+        <trigger_point x="8.110" y="8.965" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="19" town="Town02">
-    <waypoint x="159.794" y="3.251" z="0.0" pitch="0.0" roll="0.0" yaw="-145.734" />
-    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="74.000" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="145.059" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="96.000" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S5_0" type="S5">
-        <trigger_point x="-1.427" y="23.547" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="35.691" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S3_1" type="S3">
-        <trigger_point x="-1.500" y="110.545" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S5_2" type="S5">
-        <trigger_point x="10.953" y="167.245" z="0.0" yaw="0.0" />
+      <scenario name="S6_1" type="S6">
+        <trigger_point x="1.500" y="53.306" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="20" town="Town02">
-    <waypoint x="33.444" y="168.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="101.111" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
     <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="144.509" y="-1.499" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="171.500" y="50.815" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S5_0" type="S5">
-        <trigger_point x="5.274" y="157.417" z="0.0" yaw="0.0" />
+        <trigger_point x="112.481" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="83.500" y="134.630" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S2_2" type="S2">
-        <trigger_point x="171.417" y="146.538" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S2_3" type="S2">
-        <trigger_point x="171.500" y="55.541" z="0.0" yaw="0.0" />
+      <scenario name="S2_1" type="S2">
+        <trigger_point x="171.281" y="147.917" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="21" town="Town02">
-    <waypoint x="109.710" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="146.789" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="131.645" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="48.999" y="168.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S2_0" type="S2">
-        <trigger_point x="168.451" y="24.018" z="0.0" yaw="0.0" />
+        <trigger_point x="1.500" y="52.405" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S5_1" type="S5">
-        <trigger_point x="152.979" y="166.947" z="0.0" yaw="0.0" />
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="49.902" y="1.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S6_2" type="S6">
-        <trigger_point x="7.747" y="160.641" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_2" type="Jaywalker">
+        <trigger_point x="83.500" y="105.284" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="22" town="Town02">
-    <waypoint x="168.500" y="122.288" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="31.237" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="21.480" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="127.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="159.000" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S5_0" type="S5">
-        <trigger_point x="168.500" y="138.288" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_0" type="Jaywalker">
+        <trigger_point x="56.835" y="168.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="DoubleGreen_1" type="DoubleGreen">
-        <trigger_point x="86.500" y="120.024" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S4_2" type="S4">
-        <trigger_point x="49.694" y="1.500" z="0.0" yaw="0.0" />
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="1.500" y="120.528" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="23" town="Town02">
-    <waypoint x="37.835" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="6.933" y="5.899" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="168.476" y="145.556" z="0.0" pitch="0.0" roll="0.0" yaw="93.014" />
+    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="38.658" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S4_0" type="S4">
-        <trigger_point x="86.500" y="34.794" z="0.0" yaw="0.0" />
+        <trigger_point x="120.138" y="168.500" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S3_1" type="S3">
-        <trigger_point x="1.886" y="12.423" z="0.0" yaw="0.0" />
+        <trigger_point x="6.335" y="11.057" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S3_2" type="S3">
+        <trigger_point x="83.500" y="15.688" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="24" town="Town02">
-    <waypoint x="83.500" y="111.849" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="171.500" y="105.311" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <scenarios>
-      <scenario name="S4_0" type="S4">
-        <trigger_point x="171.500" y="120.480" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="DoubleGreen_1" type="DoubleGreen">
-        <trigger_point x="120.113" y="83.500" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="Jaywalker_2" type="Jaywalker">
-        <trigger_point x="147.620" y="171.317" z="0.0" yaw="0.0" />
-      </scenario>
-    </scenarios>
-  </route>
-  <route id="25" town="Town02">
-    <waypoint x="86.500" y="42.088" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="155.583" y="0.881" z="0.0" pitch="0.0" roll="0.0" yaw="-155.253" />
     <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="131.339" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="124.336" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S6_0" type="S6">
-        <trigger_point x="4.226" y="8.878" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="86.500" y="35.588" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="DoubleGreen_1" type="DoubleGreen">
-        <trigger_point x="49.962" y="86.500" z="0.0" yaw="0.0" />
+      <scenario name="S5_1" type="S5">
+        <trigger_point x="157.124" y="5.092" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S5_2" type="S5">
-        <trigger_point x="167.530" y="18.768" z="0.0" yaw="0.0" />
+    </scenarios>
+  </route>
+  <route id="25" town="Town02">
+    <waypoint x="171.469" y="145.726" z="0.0" pitch="0.0" roll="0.0" yaw="-87.533" />
+    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="170.236" y="152.656" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <scenarios>
+      <scenario name="Jaywalker_0" type="Jaywalker">
+        <trigger_point x="153.356" y="83.500" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="83.500" y="134.014" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="Jaywalker_2" type="Jaywalker">
+        <trigger_point x="111.381" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="26" town="Town02">
-    <waypoint x="86.500" y="68.918" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
-    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="36.073" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="132.665" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="115.467" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S3_0" type="S3">
-        <trigger_point x="2.329" y="150.734" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_0" type="Jaywalker">
+        <trigger_point x="143.665" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S2_1" type="S2">
-        <trigger_point x="1.500" y="40.807" z="0.0" yaw="0.0" />
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="171.500" y="120.741" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S2_2" type="S2">
+        <trigger_point x="8.898" y="4.210" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S9_3" type="S9">
+        <trigger_point x="49.342" y="86.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="27" town="Town02">
-    <waypoint x="120.732" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="1.500" y="58.877" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="1.072" y="14.004" z="0.0" pitch="0.0" roll="0.0" yaw="114.739" />
+    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="30.726" y="-1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S4_0" type="S4">
-        <trigger_point x="135.732" y="86.500" z="0.0" yaw="0.0" />
+      <scenario name="S6_0" type="S6">
+        <trigger_point x="4.362" y="161.295" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S5_1" type="S5">
-        <trigger_point x="151.925" y="167.317" z="0.0" yaw="0.0" />
+      <scenario name="S3_1" type="S3">
+        <trigger_point x="143.219" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S5_2" type="S5">
-        <trigger_point x="2.691" y="151.942" z="0.0" yaw="0.0" />
+        <trigger_point x="171.500" y="54.186" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="28" town="Town02">
-    <waypoint x="86.500" y="49.957" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
-    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="30.680" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="127.682" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
+    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="133.081" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="Jaywalker_0" type="Jaywalker">
-        <trigger_point x="4.130" y="9.002" z="0.0" yaw="0.0" />
+      <scenario name="S2_0" type="S2">
+        <trigger_point x="9.460" y="162.351" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="50.154" y="171.500" z="0.0" yaw="0.0" />
+      <scenario name="DoubleGreen_1" type="DoubleGreen">
+        <trigger_point x="49.755" y="86.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="29" town="Town02">
-    <waypoint x="83.500" y="32.887" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="15.478" y="3.695" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="44.197" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="56.273" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="DoubleGreen_0" type="DoubleGreen">
-        <trigger_point x="83.500" y="49.887" z="0.0" yaw="0.0" />
+      <scenario name="S5_0" type="S5">
+        <trigger_point x="-0.237" y="17.350" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S3_1" type="S3">
-        <trigger_point x="2.076" y="149.706" z="0.0" yaw="0.0" />
+      <scenario name="S2_1" type="S2">
+        <trigger_point x="-1.500" y="142.221" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="30" town="Town02">
-    <waypoint x="37.501" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="139.194" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="169.978" y="153.428" z="0.0" pitch="0.0" roll="0.0" yaw="-70.548" />
+    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="71.327" y="-1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S6_0" type="S6">
-        <trigger_point x="20.027" y="170.936" z="0.0" yaw="0.0" />
+      <scenario name="S2_0" type="S2">
+        <trigger_point x="171.500" y="62.599" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S3_1" type="S3">
+        <trigger_point x="145.005" y="-1.494" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="31" town="Town02">
-    <waypoint x="-1.500" y="124.145" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="29.665" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="1.500" y="143.628" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="113.175" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="Jaywalker_0" type="Jaywalker">
-        <trigger_point x="0.207" y="153.942" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="86.500" y="35.965" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S3_1" type="S3">
-        <trigger_point x="171.394" y="146.848" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S4_2" type="S4">
-        <trigger_point x="83.500" y="134.887" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="Jaywalker_3" type="Jaywalker">
-        <trigger_point x="53.728" y="168.500" z="0.0" yaw="0.0" />
+      <scenario name="S5_1" type="S5">
+        <trigger_point x="126.413" y="1.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="32" town="Town02">
-    <waypoint x="125.683" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="119.791" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="159.000" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="113.464" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="Jaywalker_0" type="Jaywalker">
-        <trigger_point x="155.363" y="0.785" z="0.0" yaw="0.0" />
+      <scenario name="S5_0" type="S5">
+        <trigger_point x="24.021" y="-1.458" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S5_1" type="S5">
-        <trigger_point x="-1.223" y="21.657" z="0.0" yaw="0.0" />
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="83.500" y="134.322" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="33" town="Town02">
-    <waypoint x="137.322" y="168.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
-    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="36.161" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
     <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="11.000" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="39.332" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S4_0" type="S4">
-        <trigger_point x="119.322" y="168.500" z="0.0" yaw="0.0" />
+        <trigger_point x="35.455" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S2_1" type="S2">
-        <trigger_point x="11.875" y="167.806" z="0.0" yaw="0.0" />
+        <trigger_point x="1.500" y="44.077" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="34" town="Town02">
-    <waypoint x="168.400" y="157.056" z="0.0" pitch="0.0" roll="0.0" yaw="-62.089" />
-    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="-1.500" y="35.774" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="65.685" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
+    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="124.266" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S3_0" type="S3">
-        <trigger_point x="171.419" y="146.557" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="35.685" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S3_1" type="S3">
-        <trigger_point x="151.144" y="-0.667" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S3_2" type="S3">
-        <trigger_point x="55.213" y="-1.500" z="0.0" yaw="0.0" />
+      <scenario name="S6_1" type="S6">
+        <trigger_point x="86.500" y="65.349" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="35" town="Town02">
-    <waypoint x="158.880" y="6.286" z="0.0" pitch="0.0" roll="0.0" yaw="36.381" />
-    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="24.454" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="130.057" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="140.242" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
       <scenario name="S4_0" type="S4">
-        <trigger_point x="168.500" y="49.224" z="0.0" yaw="0.0" />
+        <trigger_point x="35.689" y="83.500" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S2_1" type="S2">
+        <trigger_point x="-1.497" y="144.682" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="36" town="Town02">
-    <waypoint x="16.647" y="3.195" z="0.0" pitch="0.0" roll="0.0" yaw="-21.362" />
-    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="161.469" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="45.975" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="122.537" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
+    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="24.585" y="171.483" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S2_0" type="S2">
-        <trigger_point x="162.617" y="9.769" z="0.0" yaw="0.0" />
+      <scenario name="S3_0" type="S3">
+        <trigger_point x="106.905" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S2_1" type="S2">
-        <trigger_point x="160.357" y="162.506" z="0.0" yaw="0.0" />
+      <scenario name="S5_1" type="S5">
+        <trigger_point x="171.500" y="56.501" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S5_2" type="S5">
+        <trigger_point x="18.008" y="-0.438" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S2_3" type="S2">
+        <trigger_point x="-1.500" y="122.685" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="37" town="Town02">
-    <waypoint x="83.500" y="118.259" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="52.208" y="1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="4.070" y="155.302" z="0.0" pitch="0.0" roll="0.0" yaw="-117.316" />
+    <waypoint x="8.531" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="141.210" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S4_0" type="S4">
-        <trigger_point x="171.500" y="119.984" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_0" type="Jaywalker">
+        <trigger_point x="1.500" y="46.704" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="35.615" y="83.500" z="0.0" yaw="0.0" />
-      </scenario>
-      <scenario name="S2_2" type="S2">
-        <trigger_point x="1.500" y="29.230" z="0.0" yaw="0.0" />
+      <scenario name="S6_1" type="S6">
+        <trigger_point x="83.500" y="24.985" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="38" town="Town02">
-    <waypoint x="168.500" y="139.269" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="167.257" y="17.882" z="0.0" pitch="0.0" roll="0.0" yaw="71.011" />
+    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="161.468" y="8.531" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="127.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="49.428" y="168.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="129.926" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S5_0" type="S5">
-        <trigger_point x="145.424" y="168.480" z="0.0" yaw="0.0" />
+      <scenario name="S2_0" type="S2">
+        <trigger_point x="154.867" y="83.500" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S4_1" type="S4">
-        <trigger_point x="49.901" y="86.500" z="0.0" yaw="0.0" />
+        <trigger_point x="168.500" y="49.200" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
   <route id="39" town="Town02">
-    <waypoint x="83.500" y="110.304" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="163.590" y="163.591" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="51.513" y="-1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="1.500" y="33.373" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />
+    <waypoint x="83.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="0.916" y="155.660" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S4_0" type="S4">
-        <trigger_point x="83.500" y="134.304" z="0.0" yaw="0.0" />
+      <scenario name="S3_0" type="S3">
+        <trigger_point x="18.058" y="2.685" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S5_1" type="S5">
-        <trigger_point x="165.446" y="161.530" z="0.0" yaw="0.0" />
+      <scenario name="S4_1" type="S4">
+        <trigger_point x="83.500" y="49.314" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="Jaywalker_2" type="Jaywalker">
+        <trigger_point x="-1.262" y="148.058" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S4_3" type="S4">
+        <trigger_point x="49.662" y="171.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>

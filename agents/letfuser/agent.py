@@ -20,6 +20,7 @@ weights :class:`agents.letfuser.weights.WeightsError`; both name the file.
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import fields, replace
 from pathlib import Path
 from typing import Any
@@ -87,7 +88,7 @@ def load_agent_settings(path: str | Path) -> dict[str, Any]:
         )
     if settings["weights"] is not None:
         w = Path(settings["weights"])
-        settings["weights"] = str(w if w.is_absolute() else (p.parent / w))
+        settings["weights"] = os.path.normpath(w if w.is_absolute() else (p.parent / w))
     return settings
 
 

@@ -389,7 +389,7 @@ def named_config(
     no_side_sdc: bool = False,
     no_control_branch: bool = False,
     include_unused_sdc_stages: bool = False,
-    sdc: SDCConfig | None = None,
+    sdc: SDCConfig | dict[str, Any] | None = None,
     **overrides: Any,
 ) -> LeTFuserConfig:
     """A named config with the paper's ablations and other options applied.
@@ -398,12 +398,15 @@ def named_config(
     as the code's ``effnet`` kind); ``no_side_sdc`` drops the side SDC maps;
     ``no_control_branch`` removes the MLP control branch (PID only);
     ``include_unused_sdc_stages`` also builds EfficientNet ``features[6..8]``
-    (31,331,865 parameters for "paper"). Remaining keyword arguments replace
-    fields of :class:`LeTFuserConfig`.
+    (31,331,865 parameters for "paper"); ``sdc`` replaces the SDC geometry (an
+    :class:`SDCConfig` or a dict of its fields, e.g. from JSON). Remaining
+    keyword arguments replace fields of :class:`LeTFuserConfig`.
     """
     if name not in _NAMED:
         raise ValueError(f"unknown model config {name!r}; choose one of {sorted(_NAMED)}")
     cfg = _NAMED[name]()
+    if isinstance(sdc, dict):
+        sdc = _build(SDCConfig, {k: tuple(v) if isinstance(v, list) else v for k, v in sdc.items()})
     if sdc is not None:
         cfg = replace(cfg, sdc=sdc)
     if no_cvt:

@@ -164,8 +164,10 @@ class LeTFuser(nn.Module):
         for name, (t, shape) in expected.items():
             if tuple(t.shape) != shape:
                 raise ValueError(f"{name} must have shape {shape}, got {tuple(t.shape)}")
-        if command.dtype.is_floating_point:
+        if command.dtype.is_floating_point or command.dtype == torch.bool:
             raise ValueError("command must be an integer tensor (RoadOption.value - 1)")
+        if command.numel() and (int(command.min()) < 0 or int(command.max()) >= N_COMMANDS):
+            raise ValueError(f"command values must lie in 0..{N_COMMANDS - 1}")
 
     # ------------------------------------------------------------------ forward
 
@@ -191,8 +193,6 @@ class LeTFuser(nn.Module):
         red_light = self.tls_predictor(f3)[:, 0]
         tls_bias = self.tls_biasing_bypass(f3)
         speed_pred = self.speed_head(token)[:, 0]
-        if ((command < 0) | (command >= N_COMMANDS)).any():
-            raise ValueError(f"command values must lie in 0..{N_COMMANDS - 1}")
         one_hot = F.one_hot(command.long(), N_COMMANDS).to(tp.dtype)
         meas = self.measurements(torch.cat([tp, speed.float(), one_hot], dim=1))
         hx = torch.cat([self.necks_net(self.fuse_BN(torch.cat([f3, sc], dim=1))), meas], dim=1)

@@ -14,7 +14,7 @@ import numpy as np
 
 from envs.world.geometry import box_corners_2d
 
-__all__ = ["CollisionClass", "Footprints", "boxes_overlap", "overlapping_pairs", "StaticFootprints"]
+__all__ = ["CollisionClass", "Footprints", "boxes_overlap", "overlapping_pairs", "separation_vector", "StaticFootprints"]
 
 
 class CollisionClass(IntEnum):
@@ -67,6 +67,22 @@ def boxes_overlap(ca: np.ndarray, cb: np.ndarray) -> np.ndarray:
     pb = np.einsum("nkd,nad->nka", cb, axes)
     sep = (pa.max(1) < pb.min(1)) | (pb.max(1) < pa.min(1))
     return ~sep.any(1)
+
+
+def separation_vector(ca: np.ndarray, cb: np.ndarray) -> np.ndarray:
+    """Minimum translation (2,) [m] that moves rectangle ``ca`` (4, 2) out of ``cb`` (4, 2)."""
+    axes = np.concatenate([_axes(ca[None])[0], _axes(cb[None])[0]])
+    best, vec = np.inf, np.zeros(2)
+    for ax in axes:
+        pa, pb = ca @ ax, cb @ ax
+        overlap = min(pa.max(), pb.max()) - max(pa.min(), pb.min())
+        if overlap <= 0:
+            return np.zeros(2)
+        if overlap < best:
+            best = overlap
+            sign = 1.0 if ca.mean(0) @ ax >= cb.mean(0) @ ax else -1.0
+            vec = ax * overlap * sign
+    return vec
 
 
 def overlapping_pairs(fp: Footprints, margin: float = 0.0) -> np.ndarray:

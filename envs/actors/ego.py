@@ -150,7 +150,8 @@ class EgoVehicle:
                               delta, s.z)
         return self.state
 
-    def crash_stop(self, previous: EgoState) -> None:
-        """Undo the last step's motion and stop (after hitting something solid)."""
-        self.state = EgoState(previous.x, previous.y, previous.yaw, 0.0, -previous.speed / 0.05, 0.0, 0.0,
-                              previous.steer_angle, previous.z)
+    def crash_stop(self, push: np.ndarray, dt: float) -> None:
+        """After hitting something solid: move out of it by ``push`` [m] and stop."""
+        s = self.state
+        self.state = EgoState(s.x + float(push[0]), s.y + float(push[1]), s.yaw, 0.0, -s.speed / dt, 0.0, 0.0,
+                              s.steer_angle, s.z)

@@ -220,7 +220,7 @@ class ScenarioRunner:
         p, fwd, right = self._frame(k)
         lane = int(self.route.lanes[k])
         w_lane = self.world.town.lanes.width[lane]
-        intrusion = 0.35
+        intrusion = 0.25
         width = 1.0
         c = p + right * (0.5 * w_lane - intrusion + 0.5 * width)
         self.world.props.append(Prop(c, 3.0, width, 1.0, math.atan2(fwd[1], fwd[0]), CollisionClass.LAYOUT,

@@ -139,7 +139,8 @@ def plan_route(town: Town, keypoints: np.ndarray, spacing: float = 1.0, first_he
     for k in range(len(snapped) - 1):
         (la, sa), (lb, sb) = snapped[k], snapped[k + 1]
         if k > 0 and pieces:
-            la, sa = pieces[-1][0], pieces[-1][2]
+            # continue from the start of the last piece (the keypoint lies on it)
+            la, sa = pieces[-1][0], pieces[-1][1]
             pieces.pop()
         try:
             seq = _shortest(town, (la, sa), (lb, sb))

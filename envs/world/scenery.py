@@ -321,7 +321,7 @@ def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Genera
             p += look.tree_spacing
     p = rng.uniform(0, look.lamp_spacing)
     while p < blk.loop_length:
-        pos, yaw = at(p, -(0.5 * SIDEWALK_WIDTH - 0.3))
+        pos, yaw = at(p, -(0.5 * SIDEWALK_WIDTH - 0.5))
         if _far_from_corners(pos, blk.outline, corner_keep):
             objects.append(StaticObject("lamp", Tag.POLE, tuple(pos), 0.2, 0.2, yaw, KERB_HEIGHT, 6.5, _POLE))
         p += look.lamp_spacing

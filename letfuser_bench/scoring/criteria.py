@@ -214,7 +214,9 @@ class RouteMonitor:
             fwd = np.array([math.cos(h), math.sin(h)])
             rel = pos - mid
             along, across = float(rel @ fwd), float(rel @ np.array([-fwd[1], fwd[0]]))
-            inside = -5.0 <= along <= 0.5 and abs(across) <= 0.5 * L.width[line.lane]
+            heading = w.ego.state.forward
+            aligned = float(heading @ fwd) > math.cos(math.radians(45.0))  # travelling along this approach
+            inside = aligned and -5.0 <= along <= 0.5 and abs(across) <= 0.5 * L.width[line.lane]
             if inside:
                 area.inside = True
                 area.min_speed = min(area.min_speed, speed)

@@ -176,3 +176,17 @@ def test_weights_for_another_config(tmp_path: Path) -> None:
     save_weights(build_model("lite", no_side_sdc=True), tmp_path / "other.safetensors")
     with pytest.raises(WeightsError, match="side_maps"):
         LeTFuserAgent(write_config(tmp_path, weights="other.safetensors", allow_random_init=False))
+
+
+def test_shipped_configs() -> None:
+    root = Path(__file__).resolve().parents[3] / "agents" / "letfuser" / "configs"
+    a = LeTFuserAgent(str(root / "lite_random.json"))
+    assert a.model.config.name == "lite" and a.controller.mode == "one_of"
+    for name in ("lite.json", "paper.json"):  # no trained weights are shipped yet
+        with pytest.raises(WeightsError, match="not found"):
+            LeTFuserAgent(str(root / name))
+
+
+def test_depth_decoding_without_image_shape() -> None:
+    px = np.array([3, 2, 1, 255], np.uint8)  # a lone pixel: the numpy path
+    assert decode_depth(px) == pytest.approx(1000.0 * (1 + 256 * 2 + 65536 * 3) / (256**3 - 1), rel=1e-6)

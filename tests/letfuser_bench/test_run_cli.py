@@ -1,0 +1,183 @@
+"""End to end through the CLI on the smoke route set."""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+ENV = dict(os.environ, SDL_VIDEODRIVER="dummy")
+
+
+def _cli(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "letfuser_bench.run", *args, "--quiet"], capture_output=True,
+                          text=True, timeout=timeout, env=ENV)
+
+
+def _records(path: Path) -> list[dict]:
+    data = json.loads(path.read_text())
+    out = []
+    for r in data["_checkpoint"]["records"]:
+        r = json.loads(json.dumps(r))
+        r["meta"].pop("duration_system", None)
+        out.append(r)
+    return out
+
+
+def _strip(data: dict) -> dict:
+    data = json.loads(json.dumps(data))
+    for r in data["_checkpoint"]["records"]:
+        r["meta"].pop("duration_system", None)
+    data["_checkpoint"]["global_record"]["meta"].pop("duration_system", None)
+    return data
+
+
+@pytest.fixture(scope="module")
+def expert_smoke(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("expert") / "smoke.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--agent", "expert", "--results", str(out))
+    assert res.returncode == 0, res.stderr
+    assert "Avg" not in res.stderr
+    return out
+
+
+def test_expert_drives_the_smoke_routes(expert_smoke: Path) -> None:
+    data = json.loads(expert_smoke.read_text())
+    g = data["_checkpoint"]["global_record"]
+    assert g["scores"]["score_composed"] >= 90.0
+    assert data["entry_status"] == "Finished"
+    assert data["_checkpoint"]["progress"] == [3, 3]
+    assert len(data["values"]) == len(data["labels"]) == 12
+
+
+def test_same_command_twice_gives_identical_scores(expert_smoke: Path, tmp_path: Path) -> None:
+    again = tmp_path / "again.json"
+    assert _cli("--scenario", "1WN", "--routes", "smoke", "--agent", "expert", "--results", str(again)).returncode == 0
+    assert _strip(json.loads(again.read_text())) == _strip(json.loads(expert_smoke.read_text()))
+
+
+def test_two_workers_give_the_same_file(expert_smoke: Path, tmp_path: Path) -> None:
+    two = tmp_path / "two.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--agent", "expert", "--workers", "2", "--results", str(two))
+    assert res.returncode == 0, res.stderr
+    assert _strip(json.loads(two.read_text())) == _strip(json.loads(expert_smoke.read_text()))
+
+
+def test_killed_then_resumed_equals_uninterrupted(expert_smoke: Path, tmp_path: Path) -> None:
+    path = tmp_path / "resume.json"
+    cmd = [sys.executable, "-m", "letfuser_bench.run", "--scenario", "1WN", "--routes", "smoke", "--agent", "expert",
+           "--results", str(path), "--quiet"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    deadline = time.time() + 300
+    while time.time() < deadline:
+        if path.exists():
+            try:
+                if json.loads(path.read_text())["_checkpoint"]["records"]:
+                    break
+            except (json.JSONDecodeError, KeyError):
+                pytest.fail("the results file was caught half written")
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    partial = json.loads(path.read_text())
+    assert 1 <= len(partial["_checkpoint"]["records"]) <= 3
+    # no --resume: refuse to overwrite
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--agent", "expert", "--results", str(path))
+    assert res.returncode == 2 and "--resume" in res.stderr
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--agent", "expert", "--results", str(path), "--resume")
+    assert res.returncode == 0, res.stderr
+    assert _records(path) == _records(expert_smoke)
+    # a results file of another run is refused, not overwritten
+    res = _cli("--scenario", "1WA", "--routes", "smoke", "--agent", "expert", "--results", str(path), "--resume")
+    assert res.returncode == 2 and "scenario" in res.stderr
+    assert _records(path) == _records(expert_smoke)
+
+
+def test_crashing_plugin_outside_the_repository(tmp_path: Path) -> None:
+    plugin = tmp_path / "elsewhere" / "crashy.py"
+    plugin.parent.mkdir()
+    plugin.write_text(textwrap.dedent('''
+        from agents.base import AutonomousAgent, VehicleControl
+
+        def get_entry_point():
+            return "Crashy"
+
+        class Crashy(AutonomousAgent):
+            def setup(self, path_to_conf_file):
+                self.steps = 0
+
+            def sensors(self):
+                return [{"type": "sensor.speedometer", "id": "speed"}]
+
+            def run_step(self, input_data, timestamp):
+                self.steps += 1
+                if self.steps == 10:
+                    raise RuntimeError("boom on step ten")
+                return VehicleControl(throttle=0.5)
+    '''))
+    out = tmp_path / "crash.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0-1", "--agent", str(plugin),
+               "--results", str(out))
+    assert res.returncode == 0, res.stderr
+    data = json.loads(out.read_text())
+    recs = data["_checkpoint"]["records"]
+    assert len(recs) == 2, "the next route still runs"
+    for r in recs:
+        assert r["status"] == "Failed - Agent crashed"
+        assert "boom on step ten" in r["meta"]["agent_error"]
+    assert data["entry_status"] == "Finished with agent errors"
+
+
+def test_nan_control_is_recorded_as_an_agent_error(tmp_path: Path) -> None:
+    plugin = tmp_path / "nan_agent.py"
+    plugin.write_text(textwrap.dedent('''
+        from agents.base import AutonomousAgent, VehicleControl
+
+        class NaNAgent(AutonomousAgent):
+            def run_step(self, input_data, timestamp):
+                return VehicleControl(steer=float("nan"))
+    '''))
+    out = tmp_path / "nan.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0", "--agent", f"{plugin}:NaNAgent",
+               "--results", str(out))
+    assert res.returncode == 0, res.stderr
+    rec = json.loads(out.read_text())["_checkpoint"]["records"][0]
+    assert rec["status"] == "Failed - Agent crashed" and "steer" in rec["meta"]["agent_error"]
+
+
+def test_still_agent_times_out_with_zero_completion(tmp_path: Path) -> None:
+    out = tmp_path / "still.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0", "--agent", "still", "--results", str(out))
+    assert res.returncode == 0, res.stderr
+    rec = json.loads(out.read_text())["_checkpoint"]["records"][0]
+    assert rec["status"] == "Failed - Agent timed out"
+    assert rec["scores"]["score_route"] == 0.0 and rec["scores"]["score_composed"] == 0.0
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["--scenario", "1WX"], "1WN"),
+    (["--scenario", "1WN", "--routes", "nowhere_at_all"], "smoke"),
+    (["--scenario", "1WN", "--agent", "no_such_agent"], "expert"),
+    (["--scenario", "1WN", "--agent", "/tmp/definitely/missing.py"], "missing.py"),
+    (["--scenario", "1WN", "--seed", "-3"], "--seed"),
+    (["--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0-9"], "routes-subset"),
+])
+def test_bad_input_exits_2_with_one_clear_line(args: list[str], needle: str, tmp_path: Path) -> None:
+    res = _cli(*args, "--results", str(tmp_path / "x.json"), timeout=120)
+    assert res.returncode == 2
+    lines = [l for l in res.stderr.strip().splitlines() if l.strip()]
+    assert len(lines) == 1 and needle in lines[0], res.stderr
+    assert not (tmp_path / "x.json").exists(), "nothing half written"
+
+
+def test_bad_route_file_names_the_problem(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.xml"
+    bad.write_text('<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "aaaa">]><routes></routes>')
+    res = _cli("--scenario", "1WN", "--routes", str(bad), "--results", str(tmp_path / "x.json"), timeout=120)
+    assert res.returncode == 2 and "entity" in res.stderr.lower()
