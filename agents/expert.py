@@ -77,12 +77,13 @@ class ExpertAgent(AutonomousAgent):
         pos, yaw, speed = ego.position, ego.yaw, ego.speed
         self._advance(pos)
         in_junction = bool(np.any(r.junction[self._index : self._index + 4] >= 0))
+        merging = self._merging_ahead()
         target = cfg.junction_speed if in_junction else cfg.target_speed
         light = self._light_hazard(pos)
         stop_cap = self._stop_sign_cap(speed)
         stop = stop_cap < target
         target = min(target, stop_cap)
-        vehicle, walker = self._actor_hazards(in_junction, max(speed, cfg.junction_speed))
+        vehicle, walker = self._actor_hazards(in_junction or merging, max(speed, cfg.junction_speed), merging)
         if light or vehicle or walker:
             target = 0.0
         aim = self._aim_point(pos)
@@ -161,13 +162,46 @@ class ExpertAgent(AutonomousAgent):
                 continue
             d_front = d - half
             if d_front <= 2.4 and speed < 0.1:  # stopped inside the stop sign's trigger area
+                if self._junction_busy(lane):
+                    cap = 0.0  # wait: another vehicle has the junction
+                    continue
                 self._stopped_at.add(lane)
                 continue
             if -0.5 < d_front <= 10.0:
                 cap = min(cap, math.sqrt(2.0 * 1.0 * max(d_front - 0.8, 0.0)))
         return cap
 
-    def _actor_hazards(self, in_junction: bool, forecast_speed: float) -> tuple[bool, bool]:
+    def _junction_busy(self, approach_lane: int) -> bool:
+        """Another vehicle is in, or has been let into, the stop junction ahead on a path crossing ours."""
+        w, r = self._world, self._route
+        L = w.town.lanes
+        veh = w.traffic.vehicles
+        nxt = [int(l) for l in r.lanes[self._index : self._index + 40] if L.junction[int(l)] >= 0]
+        if not nxt:
+            return False
+        mine = nxt[0]
+        junction = w.town.graph.junctions[int(L.junction[mine])]
+        conflicts = junction.conflicts.get(mine, set())
+        idx = veh.active
+        for i in idx:
+            lane = int(veh.lane[i])
+            if lane in conflicts or (veh.released[i] and int(veh.next_lane[i]) in conflicts):
+                return True
+        return False
+
+    def _merging_ahead(self) -> bool:
+        """The route joins a highway at an on-ramp merge within the next 25 m."""
+        w, r = self._world, self._route
+        L = w.town.lanes
+        end = int(np.searchsorted(r.cum, r.cum[self._index] + 25.0))
+        for lane in np.unique(r.lanes[self._index : end + 1]):
+            j = L.junction[int(lane)]
+            if j >= 0 and w.town.graph.junctions[int(j)].kind == "merge" and L.movement[int(lane)] != "straight" \
+                    or (j >= 0 and w.traffic.vehicles.yield_lane[L.predecessors[int(lane)][0]]):
+                return True
+        return False
+
+    def _actor_hazards(self, in_junction: bool, forecast_speed: float, look_behind: bool = False) -> tuple[bool, bool]:
         """Forecast the ego along the route and every actor within range; any box overlap is a hazard."""
         from envs.actors.collision import boxes_overlap
         from envs.world.geometry import box_corners_2d
@@ -195,7 +229,11 @@ class ExpertAgent(AutonomousAgent):
         idx = veh.active
         if idx.size:
             rel = np.column_stack([veh.x[idx], veh.y[idx]]) - ego.position
-            near = (np.hypot(rel[:, 0], rel[:, 1]) < cfg.hazard_range) & (rel @ fwd > -1.0)
+            dist = np.hypot(rel[:, 0], rel[:, 1])
+            if look_behind:  # merging: traffic coming up from behind on the highway counts
+                near = dist < 2.0 * cfg.hazard_range
+            else:
+                near = (dist < cfg.hazard_range) & (rel @ fwd > -1.0)
             for i in idx[near]:
                 pos_t, yaw_t = _lane_forecast(w, i, times)
                 c = box_corners_2d(pos_t, np.full(times.size, veh.length[i]), np.full(times.size, veh.width[i]), yaw_t)

@@ -233,6 +233,7 @@ class DrivingEnv(gym.Env):
         a = np.clip(a, self.action_space.low, self.action_space.high)
         self._last_control = a
         w = self.world
+        w.ego_intent = self._next_connector()
         report = w.step(float(a[0]), float(a[1]), float(a[2]))
         self.last_collisions = report.collisions
         self.scenario_runner.tick(w.time)
@@ -267,6 +268,18 @@ class DrivingEnv(gym.Env):
                 self._red_seen.add(lane)
                 reward -= 5.0
         return reward
+
+    def _next_connector(self, within: float = 8.0) -> int:
+        """The intersection connector the route enters within ``within`` metres of the ego, or -1."""
+        r = self.route
+        k = self._progress_index
+        L = self.town.lanes
+        end = int(np.searchsorted(r.cum, r.cum[min(k, len(r) - 1)] + within))
+        for i in range(k, min(end + 1, len(r))):
+            lane = int(r.lanes[i])
+            if L.junction[lane] >= 0 and self.town.graph.junctions[L.junction[lane]].is_intersection:
+                return lane
+        return -1
 
     def _done(self) -> tuple[bool, bool]:
         r, w = self.route, self.world

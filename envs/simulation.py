@@ -108,6 +108,8 @@ class World:
         self.frame = 0
         self.extra_obstacles: list[ObstacleEntry] = []
         self.props: list[Prop] = []
+        #: the junction connector the ego is about to enter (set by whoever knows its route), -1 if none
+        self.ego_intent = -1
         self.ego_lane = -1
         self.ego_s = 0.0
 
@@ -134,8 +136,10 @@ class World:
             if p.moving:
                 p.center = p.center + p.velocity * DT
         obstacles = self._ego_obstacles() + self.extra_obstacles + self._prop_obstacles()
-        connector = self.ego_lane if self.ego_lane >= 0 and self.town.lanes.junction[self.ego_lane] >= 0 else -1
-        self.traffic.step(DT, self.ego.state.position, obstacles, connector)
+        occupied = [self.ego_lane] if self.ego_lane >= 0 and self.town.lanes.junction[self.ego_lane] >= 0 else []
+        if self.ego_intent >= 0:
+            occupied.append(self.ego_intent)
+        self.traffic.step(DT, self.ego.state.position, obstacles, occupied)
         report.collisions = self.ego_collisions()
         solid = [c for c in report.collisions if c.cls != CollisionClass.PEDESTRIAN]
         if solid:

@@ -36,7 +36,7 @@ from .model import LeTFuser
 from .planner import RoutePlanner, command_index, gps_to_metres, target_to_local
 from .runtime import tune_cpu_allocator
 from .sensors import DEFAULT_RIG, depth_strip, letfuser_sensors, rgb_strip
-from .weights import load_weights
+from .weights import WeightsError, load_weights
 
 
 def get_entry_point() -> str:
@@ -119,6 +119,8 @@ class LeTFuserAgent(AutonomousAgent):
                 self.config_path, f"the model has no control branch; control_mode must be 'pid_only', "
                 f"not {s['control_mode']!r}"
             )
+        if s["weights"] is not None and not Path(s["weights"]).is_file():
+            raise WeightsError(s["weights"], "not found")  # before building a large model for nothing
         with torch.random.fork_rng():
             torch.manual_seed(int(s["seed"]))
             self.model = LeTFuser(model_cfg)

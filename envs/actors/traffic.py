@@ -221,15 +221,18 @@ class Traffic:
         self.populate(self._ego_xy, first=True)
 
     def step(self, dt: float, ego_xy: np.ndarray, obstacles: list[ObstacleEntry] | None = None,
-             ego_connector: int = -1) -> None:
-        """Advance lights, vehicles and pedestrians by ``dt`` [s]."""
+             ego_connectors: list[int] | None = None) -> None:
+        """Advance lights, vehicles and pedestrians by ``dt`` [s].
+
+        ``ego_connectors``: junction connector lanes the ego occupies or is about to enter
+        (NPCs do not enter conflicting ones)."""
         self.frame += 1
         self.time += dt
         self._ego_xy = np.asarray(ego_xy, np.float64)
         self._obstacles = list(obstacles or [])
         self.lights.update(self.time)
         blocked, people = self.pedestrians.crosswalk_occupancy()
-        extra = np.array([ego_connector]) if ego_connector >= 0 else None
+        extra = np.array(ego_connectors, np.int64) if ego_connectors else None
         self.vehicles.step(dt, self.time, self._obstacles, blocked, people, extra)
         near = self._vehicles_near_crosswalks()
         self.pedestrians.step(dt, self.time, near)
