@@ -320,6 +320,15 @@ class DrivingEnv(gym.Env):
             return obs
         raise AssertionError("unreachable")
 
+    def render_rig(self) -> dict[str, np.ndarray]:
+        """The LeTFuser rig's strips for the current tick, whatever the observation mode:
+        ``rgb`` (160, 768, 3) uint8, ``depth`` (160, 768) float32 [m], ``semantics`` (160, 768) uint8."""
+        f = self._rig.render_cameras(self.kinematics(), self.world.boxes(), self.lighting)
+        sides = ("left", "front", "right")
+        return {"rgb": build_strip("rgb", *(f[f"rgb_{s}"].bgra for s in sides)),
+                "depth": build_strip("depth", *(f[f"depth_{s}"].depth for s in sides)).astype(np.float32),
+                "semantics": build_strip("semantic", *(f[f"semantics_{s}"].semantic for s in sides))}
+
     def _observe_letfuser(self) -> dict[str, Any]:
         """The default observation, from the raw camera frames (no CARLA encoding needed)."""
         w = self.world

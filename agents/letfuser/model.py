@@ -224,7 +224,7 @@ class LeTFuser(nn.Module):
                 brake = straight_through_clamp(brake, 0.0, 1.0)
         else:
             control = tp.new_zeros(b, 3)
-            steer = throttle = brake = tp.new_zeros(b)
+            steer, throttle, brake = (tp.new_zeros(b) for _ in range(3))
         out.update(steer=steer, throttle=throttle, brake=brake, control_raw=control)
         return out
 
@@ -234,10 +234,11 @@ def build_model(name: str | LeTFuserConfig = "paper", **options: object) -> LeTF
 
     Options (see :func:`agents.letfuser.config.named_config`): ``no_cvt``,
     ``no_side_sdc``, ``no_control_branch``, ``include_unused_sdc_stages``,
-    ``sdc`` (an :class:`SDCConfig`), or any config field. The model is
+    ``sdc`` (an :class:`SDCConfig` or dict), or any config field. The model is
     returned in eval mode with random initial weights.
     """
-    cfg = name if isinstance(name, LeTFuserConfig) else named_config(name, **options)  # type: ignore[arg-type]
-    if isinstance(name, LeTFuserConfig) and options:
-        raise ValueError("options are only accepted with a named config")
-    return LeTFuser(cfg).eval()
+    if isinstance(name, LeTFuserConfig):
+        if options:
+            raise ValueError("options are only accepted with a named config")
+        return LeTFuser(name).eval()
+    return LeTFuser(named_config(name, **options)).eval()  # type: ignore[arg-type]

@@ -96,11 +96,19 @@ def read_weights(path: str | os.PathLike[str]) -> tuple[dict[str, torch.Tensor],
     except (SafetensorError, OSError, ValueError, RuntimeError) as exc:
         raise WeightsError(p, f"not a valid safetensors file ({exc})") from None
     cfg = None
-    if "config" in meta:
+    raw: Any = meta.get("config")
+    source = "embedded config"
+    if raw is None and sidecar_path(p).is_file():  # e.g. tensors written by another tool
+        source = f"config in {sidecar_path(p).name}"
         try:
-            cfg = config_from_dict(json.loads(meta["config"]))
+            raw = json.dumps(json.loads(sidecar_path(p).read_text())["config"])
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise WeightsError(p, f"{source} is unreadable ({exc})") from None
+    if raw is not None:
+        try:
+            cfg = config_from_dict(json.loads(raw))
         except (ValueError, TypeError, KeyError) as exc:
-            raise WeightsError(p, f"embedded config is unreadable ({exc})") from None
+            raise WeightsError(p, f"{source} is unreadable ({exc})") from None
     return tensors, cfg
 
 

@@ -181,3 +181,44 @@ def test_bad_route_file_names_the_problem(tmp_path: Path) -> None:
     bad.write_text('<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "aaaa">]><routes></routes>')
     res = _cli("--scenario", "1WN", "--routes", str(bad), "--results", str(tmp_path / "x.json"), timeout=120)
     assert res.returncode == 2 and "entity" in res.stderr.lower()
+
+
+def test_slow_run_step_hits_the_agent_timeout(tmp_path: Path) -> None:
+    plugin = tmp_path / "slow.py"
+    plugin.write_text(textwrap.dedent('''
+        import time
+        from agents.base import AutonomousAgent, VehicleControl
+
+        class Slow(AutonomousAgent):
+            def setup(self, path_to_conf_file):
+                self.n = 0
+
+            def run_step(self, input_data, timestamp):
+                self.n += 1
+                if self.n == 5:
+                    time.sleep(3.0)
+                return VehicleControl(throttle=0.3)
+    '''))
+    out = tmp_path / "slow.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0-1", "--agent", f"{plugin}:Slow",
+               "--agent-timeout", "0.5", "--results", str(out))
+    assert res.returncode == 0, res.stderr
+    recs = json.loads(out.read_text())["_checkpoint"]["records"]
+    assert len(recs) == 2
+    assert recs[0]["status"] == "Failed - Agent crashed" and "timeout" in recs[0]["meta"]["agent_error"]
+
+
+def test_record_writes_one_video_per_route(tmp_path: Path) -> None:
+    out = tmp_path / "rec.json"
+    videos = tmp_path / "videos"
+    res = _cli("--scenario", "1WA", "--routes", "smoke", "--routes-subset", "0", "--agent", "expert",
+               "--record", str(videos), "--results", str(out))
+    assert res.returncode == 0, res.stderr
+    files = list(videos.glob("*.mp4"))
+    assert len(files) == 1 and files[0].stat().st_size > 10_000
+    import cv2
+
+    cap = cv2.VideoCapture(str(files[0]))
+    ok, frame = cap.read()
+    assert ok and frame.shape[1] >= 1000
+    assert cap.get(cv2.CAP_PROP_FRAME_COUNT) > 100

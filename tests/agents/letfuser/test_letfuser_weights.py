@@ -89,3 +89,12 @@ def test_tensors_without_config_are_checked(tmp_path: Path, model: torch.nn.Modu
         load_weights(model, path)
     msg = str(err.value)
     assert "missing" in msg and "unexpected" in msg and "another shape" in msg
+
+
+def test_sidecar_config_is_used_when_metadata_lacks_it(tmp_path: Path, saved: Path) -> None:
+    bare = tmp_path / "bare.safetensors"
+    tensors = {k: v.contiguous() for k, v in build_model("lite").state_dict().items()}
+    save_file(tensors, str(bare))  # no metadata
+    sidecar_path(bare).write_text(sidecar_path(saved).read_text().replace('"side_maps": true', '"side_maps": false'))
+    with pytest.raises(WeightsError, match="side_maps"):
+        load_weights(build_model("lite"), bare)
