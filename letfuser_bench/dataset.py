@@ -1,0 +1,103 @@
+"""The training set recorded by :mod:`letfuser_bench.collect`, as LeTFuser's inputs and labels.
+
+Each item (one saved frame with its three successors in the same route):
+
+* ``rgb`` float32 (3, 160, 768), 0–255; ``depth`` float32 (1, 160, 768) [m];
+* ``semantics`` int64 (160, 768) CARLA tags (the loss one-hot encodes them, 23 classes);
+* ``target_point`` float32 (2,): the next global-plan point in the ego frame of
+  the LeTFuser code (x right, y = −forward) [m]; ``command`` int64 (``RoadOption − 1``);
+  ``speed`` float32 (1,) [m/s];
+* labels: ``waypoints`` float32 (3, 2), the ego positions of the next 3 saved
+  frames (0.5 s apart) in the same frame as the target point [m]; ``steer``,
+  ``throttle``, ``brake`` (expert controls), ``red_light`` (0/1), ``stop_sign`` (0),
+  ``speed_label`` [m/s].
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import cv2
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from envs.sensors import decode_depth
+
+__all__ = ["LeTFuserDataset", "route_folders", "to_code_frame"]
+
+
+def to_code_frame(dx: float, dy: float, theta: float) -> tuple[float, float]:
+    """A world offset [m] → the LeTFuser code's ego frame (x right, y = −forward) [m]."""
+    fwd = dx * math.cos(theta) + dy * math.sin(theta)
+    right = -dx * math.sin(theta) + dy * math.cos(theta)
+    return right, -fwd
+
+
+def route_folders(root: str | Path, towns: set[str] | None = None, exclude: set[str] | None = None) -> list[Path]:
+    """Finished route folders under ``root`` (a ``done`` marker), filtered by town."""
+    out = []
+    for d in sorted(Path(root).iterdir()):
+        if not (d / "done").exists():
+            continue
+        town = d.name.split("_")[0]
+        if towns is not None and town not in towns:
+            continue
+        if exclude is not None and town in exclude:
+            continue
+        out.append(d)
+    return out
+
+
+class LeTFuserDataset(Dataset):
+    """Frames of the given route folders.
+
+    Args:
+        folders: route folders (see :func:`route_folders`).
+        horizon: saved frames of look-ahead needed for the waypoint labels.
+    """
+
+    def __init__(self, folders: list[Path], horizon: int = 3) -> None:
+        self.items: list[tuple[Path, int, list[dict]]] = []
+        self.horizon = horizon
+        for d in folders:
+            files = sorted((d / "measurements").glob("*.json"))
+            meas = [json.loads(f.read_text()) for f in files]
+            for k in range(len(meas) - horizon):
+                self.items.append((d, k, meas))
+        if not self.items:
+            raise ValueError("no usable frames: the data folders hold no finished routes with at least "
+                             f"{horizon + 1} frames; record some with python -m letfuser_bench.collect")
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        d, k, meas = self.items[i]
+        name = f"{k:04d}.png"
+        rgb = cv2.imread(str(d / "rgb" / name), cv2.IMREAD_COLOR)[:, :, ::-1]
+        dpng = cv2.imread(str(d / "depth" / name), cv2.IMREAD_COLOR)
+        depth = decode_depth(np.concatenate([dpng, np.full(dpng.shape[:2] + (1,), 255, np.uint8)], axis=2))
+        sem = cv2.imread(str(d / "semantics" / name), cv2.IMREAD_UNCHANGED)
+        m = meas[k]
+        th = m["theta"]
+        tp = to_code_frame(m["x_command"] - m["x"], m["y_command"] - m["y"], th)
+        wps = [to_code_frame(meas[k + j]["x"] - m["x"], meas[k + j]["y"] - m["y"], th) for j in range(1, self.horizon + 1)]
+        command = int(m["command"])
+        command = 4 if command < 1 else command
+        return {
+            "rgb": torch.from_numpy(np.ascontiguousarray(rgb).transpose(2, 0, 1).astype(np.float32)),
+            "depth": torch.from_numpy(depth.astype(np.float32))[None],
+            "semantics": torch.from_numpy(sem.astype(np.int64)),
+            "target_point": torch.tensor(tp, dtype=torch.float32),
+            "command": torch.tensor(command - 1, dtype=torch.long),
+            "speed": torch.tensor([m["speed"]], dtype=torch.float32),
+            "waypoints": torch.tensor(wps, dtype=torch.float32),
+            "steer": torch.tensor(m["steer"], dtype=torch.float32),
+            "throttle": torch.tensor(m["throttle"], dtype=torch.float32),
+            "brake": torch.tensor(m["brake"], dtype=torch.float32),
+            "red_light": torch.tensor(float(m.get("red_light", 0)), dtype=torch.float32),
+            "stop_sign": torch.tensor(0.0),
+            "speed_label": torch.tensor(m["speed"], dtype=torch.float32),
+        }

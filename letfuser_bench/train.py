@@ -1,0 +1,267 @@
+"""Train LeTFuser on a recorded set: ``python -m letfuser_bench.train``.
+
+    python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
+        [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N]
+
+Training uses every town but the evaluation town (town05); validation uses the
+town05 recordings (if there are none, the last 10 % of the training routes).
+AdamW (lr 1e-4, weight decay 1e-3), ReduceLROnPlateau on the validation loss
+(factor 0.5, patience 3, min 1e-6), early stop after 15 epochs without
+improvement; the best model by validation loss is kept as
+``<out>/best.safetensors`` (with its JSON). ``<out>/last.pt`` holds everything
+needed to resume (loaded with ``torch.load(weights_only=True)``).
+``<out>/log.jsonl`` has per-epoch task losses, loss weights and the task
+metrics of the paper's Table 3; ``<out>/curves.png`` plots them.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["main", "train", "task_metrics", "TrainConfig"]
+
+
+class TrainConfig:
+    """Optimisation constants (paper / reference code)."""
+
+    lr = 1e-4
+    weight_decay = 1e-3
+    plateau_factor = 0.5
+    plateau_patience = 3
+    min_lr = 1e-6
+    early_stop = 15
+    batch_size = 20
+
+
+def task_metrics(out: dict, batch: dict) -> dict[str, float]:
+    """Sums over a batch of the paper's Table 3 metrics (divide by the count): Acc_TL, MAE_SP,
+    BCE_SEG, MAE_WP, MAE_ST, MAE_TH, MAE_BR."""
+    import torch
+    import torch.nn.functional as F
+
+    n = batch["speed"].shape[0]
+    seg_t = F.one_hot(batch["semantics"].clamp(0, 22), 23).permute(0, 3, 1, 2).float()
+    bce = F.binary_cross_entropy(out["segmentation"].clamp(1e-6, 1 - 1e-6), seg_t, reduction="none").mean(dim=(1, 2, 3))
+    return {
+        "Acc_TL": float(((out["red_light"] > 0.5).float() == (batch["red_light"] > 0.5).float()).sum()),
+        "MAE_SP": float((out["speed"] - batch["speed_label"]).abs().sum()),
+        "BCE_SEG": float(bce.sum()),
+        "MAE_WP": float((out["waypoints"] - batch["waypoints"]).abs().mean(dim=(1, 2)).sum()),
+        "MAE_ST": float((out["steer"] - batch["steer"]).abs().sum()),
+        "MAE_TH": float((out["throttle"] - batch["throttle"]).abs().sum()),
+        "MAE_BR": float((out["brake"] - batch["brake"]).abs().sum()),
+        "n": float(n),
+    }
+
+
+def _forward(model, batch):
+    return model(batch["rgb"], batch["depth"], batch["target_point"], batch["speed"], batch["command"])
+
+
+def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn", resume: str | None = None,
+          batch_size: int = TrainConfig.batch_size, max_frames: int = 0, workers: int = 0, seed: int = 0,
+          quiet: bool = False) -> dict[str, Any]:
+    """Train and return the final log entry."""
+    import torch
+    from torch.utils.data import DataLoader, Subset
+    from tqdm import tqdm
+
+    from agents.letfuser import build_model, save_weights
+    from letfuser_bench.dataset import LeTFuserDataset, route_folders
+    from letfuser_bench.losses import TASKS, TaskWeighting, task_losses
+
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    out_dir = Path(out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    train_folders = route_folders(data, exclude={"town05"})
+    val_folders = route_folders(data, towns={"town05"})
+    if not train_folders:
+        raise ValueError(f"--data {data}: no finished training routes (towns other than town05) found; "
+                         f"record some with python -m letfuser_bench.collect --towns train --out {data}")
+    if not val_folders:
+        k = max(1, len(train_folders) // 10)
+        val_folders, train_folders = train_folders[-k:], train_folders[:-k] or train_folders
+    train_set = LeTFuserDataset(train_folders)
+    val_set = LeTFuserDataset(val_folders)
+    if max_frames and len(train_set) > max_frames:
+        train_set = Subset(train_set, sorted(rng.choice(len(train_set), max_frames, replace=False).tolist()))
+    gen = torch.Generator().manual_seed(seed)
+    train_loader = DataLoader(train_set, batch_size=batch_size, shuffle=True, num_workers=workers, generator=gen,
+                              drop_last=len(train_set) > batch_size)
+    val_loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, num_workers=workers)
+    model = build_model(config)
+    opt = torch.optim.AdamW(model.parameters(), lr=TrainConfig.lr, weight_decay=TrainConfig.weight_decay)
+    sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=TrainConfig.plateau_factor,
+                                                       patience=TrainConfig.plateau_patience, min_lr=TrainConfig.min_lr)
+    mtl = TaskWeighting(weighting, model, lr=TrainConfig.lr)
+    start_epoch, best, since_best = 0, math.inf, 0
+    if resume:
+        ckpt = torch.load(resume, map_location="cpu", weights_only=True)
+        model.load_state_dict(ckpt["model"])
+        opt.load_state_dict(ckpt["optimizer"])
+        sched.load_state_dict(ckpt["scheduler"])
+        with torch.no_grad():
+            mtl.weights.copy_(ckpt["task_weights"])
+        start_epoch, best, since_best = int(ckpt["epoch"]) + 1, float(ckpt["best"]), int(ckpt["since_best"])
+    log_path = out_dir / "log.jsonl"
+    entry: dict[str, Any] = {}
+    for epoch in range(start_epoch, epochs):
+        t0 = time.perf_counter()
+        model.train()
+        sums = {t: 0.0 for t in TASKS}
+        n_batches = len(train_loader)
+        bar = tqdm(train_loader, desc=f"epoch {epoch + 1}/{epochs}", disable=quiet, file=sys.stderr, dynamic_ncols=True)
+        for b, batch in enumerate(bar):
+            out_ = _forward(model, batch)
+            losses = task_losses(out_, batch)
+            total = mtl.total(losses)
+            opt.zero_grad()
+            total.backward(retain_graph=weighting != "none")
+            mtl.step(losses, first_batch=b == 0, last_batch=b == n_batches - 1)
+            opt.step()
+            for t in TASKS:
+                sums[t] += float(losses[t].detach())
+            bar.set_postfix_str(f"loss {float(total.detach()):.3f}")
+        train_losses = {t: v / max(n_batches, 1) for t, v in sums.items()}
+        val_losses, metrics = evaluate(model, val_loader)
+        val_total = sum(val_losses.values())
+        sched.step(val_total)
+        improved = val_total < best - 1e-9
+        if improved:
+            best, since_best = val_total, 0
+            save_weights(model, out_dir / "best.safetensors", extra={"epoch": epoch + 1, "val_loss": val_total,
+                                                                     "metrics": metrics, "weighting": weighting})
+        else:
+            since_best += 1
+        entry = {"epoch": epoch + 1, "train": train_losses, "val": val_losses, "val_total": val_total,
+                 "weights": [float(w) for w in mtl.weights.detach()], "lr": opt.param_groups[0]["lr"],
+                 "metrics": metrics, "seconds": time.perf_counter() - t0, "best": best,
+                 "train_frames": len(train_set), "val_frames": len(val_set)}
+        with log_path.open("a") as f:
+            f.write(json.dumps(entry) + "\n")
+        torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
+                    "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
+                    "since_best": since_best}, out_dir / "last.pt.tmp")
+        os.replace(out_dir / "last.pt.tmp", out_dir / "last.pt")
+        plot_curves(log_path, out_dir / "curves.png")
+        if not quiet:
+            print(f"epoch {epoch + 1}: val {val_total:.4f} (best {best:.4f}) " +
+                  " ".join(f"{k} {v:.4f}" for k, v in metrics.items()), file=sys.stderr)
+        if since_best >= TrainConfig.early_stop:
+            break
+    return entry
+
+
+def evaluate(model, loader) -> tuple[dict[str, float], dict[str, float]]:
+    """Mean task losses and the Table 3 metrics on a loader."""
+    import torch
+
+    from letfuser_bench.losses import TASKS, task_losses
+
+    model.eval()
+    sums = {t: 0.0 for t in TASKS}
+    msum: dict[str, float] = {}
+    n_batches = 0
+    with torch.inference_mode():
+        for batch in loader:
+            o = _forward(model, batch)
+            for t, v in task_losses(o, batch).items():
+                sums[t] += float(v)
+            for k, v in task_metrics(o, batch).items():
+                msum[k] = msum.get(k, 0.0) + v
+            n_batches += 1
+    n = max(msum.get("n", 0.0), 1.0)
+    metrics = {k: v / n for k, v in msum.items() if k != "n"}
+    return {t: v / max(n_batches, 1) for t, v in sums.items()}, metrics
+
+
+def plot_curves(log_path: Path, png: Path) -> None:
+    """Training curves (per-task validation losses, weights, metrics) as a PNG."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:  # plotting is optional
+        return
+    rows = [json.loads(l) for l in log_path.read_text().splitlines() if l.strip()]
+    if not rows:
+        return
+    ep = [r["epoch"] for r in rows]
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4))
+    for t in rows[0]["train"]:
+        ax[0].plot(ep, [r["val"][t] for r in rows], label=t)
+    ax[0].plot(ep, [r["val_total"] for r in rows], "k--", label="total")
+    ax[0].set_title("validation losses")
+    ax[0].set_yscale("log")
+    ax[0].legend(fontsize=7)
+    w = np.array([r["weights"] for r in rows])
+    for i, t in enumerate(rows[0]["train"]):
+        ax[1].plot(ep, w[:, i], label=t)
+    ax[1].set_title("task weights")
+    for k in rows[0]["metrics"]:
+        ax[2].plot(ep, [r["metrics"][k] for r in rows], label=k)
+    ax[2].set_title("validation metrics (Table 3)")
+    ax[2].legend(fontsize=7)
+    for a in ax:
+        a.set_xlabel("epoch")
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m letfuser_bench.train", description=__doc__.splitlines()[0])
+    ap.add_argument("--config", default="lite", help="lite or paper")
+    ap.add_argument("--data", required=True, help="folder written by letfuser_bench.collect")
+    ap.add_argument("--epochs", default="40")
+    ap.add_argument("--resume", default=None, help="a last.pt checkpoint")
+    ap.add_argument("--out", default="runs/letfuser")
+    ap.add_argument("--weighting", default="mgn", help="mgn (as coded), gradnorm (as meant) or none")
+    ap.add_argument("--batch-size", default=str(TrainConfig.batch_size))
+    ap.add_argument("--max-frames", default="0", help="train on at most this many frames (0 = all)")
+    ap.add_argument("--workers", default="0", help="data-loader processes")
+    ap.add_argument("--threads", default="0", help="torch threads (0 = default)")
+    ap.add_argument("--quiet", action="store_true")
+    args = ap.parse_args(argv)
+    try:
+        if args.config not in ("lite", "paper"):
+            raise ValueError(f"--config {args.config!r}: valid configs are lite, paper")
+        if args.weighting not in ("mgn", "gradnorm", "none"):
+            raise ValueError(f"--weighting {args.weighting!r}: valid are mgn, gradnorm, none")
+        epochs, bs, max_frames, workers, threads = (int(args.epochs), int(args.batch_size), int(args.max_frames),
+                                                    int(args.workers), int(args.threads))
+        if epochs < 1 or bs < 1 or max_frames < 0 or workers < 0 or threads < 0:
+            raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --workers, --threads >= 0")
+        if not Path(args.data).is_dir():
+            raise ValueError(f"--data {args.data}: no such folder")
+        if args.resume and not Path(args.resume).is_file():
+            raise ValueError(f"--resume {args.resume}: no such checkpoint")
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    import torch
+
+    if threads:
+        torch.set_num_threads(threads)
+    try:
+        entry = train(args.config, args.data, args.out, epochs, args.weighting, args.resume, bs, max_frames, workers,
+                      quiet=args.quiet)
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(json.dumps({k: entry.get(k) for k in ("epoch", "val_total", "best", "metrics")}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

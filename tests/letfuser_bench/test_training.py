@@ -1,0 +1,137 @@
+"""Training pieces: dataset labels, loss weightings, one optimisation step, checkpoint resume."""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from letfuser_bench.collect import CollectJob, collect_route
+from letfuser_bench.dataset import LeTFuserDataset, route_folders, to_code_frame
+from letfuser_bench.losses import INITIAL_WEIGHTS, TASKS, TaskWeighting, task_losses
+from routes import ROUTES_DIR
+
+
+@pytest.fixture(scope="module")
+def tiny_set(tmp_path_factory) -> Path:
+    import shutil
+
+    root = tmp_path_factory.mktemp("data")
+    folder, _, _ = collect_route(CollectJob(str(ROUTES_DIR / "smoke.xml"), 2, "1WN", str(root), 0))
+    # the same recording filed under a training town, so the set has a training and a validation split
+    shutil.copytree(folder, root / Path(folder).name.replace("town05", "town02"))
+    return root
+
+
+def test_dataset_items_have_the_model_shapes_and_labels(tiny_set: Path) -> None:
+    ds = LeTFuserDataset(route_folders(tiny_set, towns={"town05"}))
+    item = ds[4]
+    assert item["rgb"].shape == (3, 160, 768) and item["depth"].shape == (1, 160, 768)
+    assert item["semantics"].shape == (160, 768) and int(item["semantics"].max()) <= 22
+    assert 0 <= int(item["command"]) < 6
+    d, k, meas = ds.items[4]
+    m, nxt = meas[k], meas[k + 1]
+    expect = to_code_frame(nxt["x"] - m["x"], nxt["y"] - m["y"], m["theta"])
+    assert np.allclose(item["waypoints"][0].numpy(), expect, atol=1e-5)
+    # driving forward: the next position lies ahead, i.e. at negative y in the code's frame
+    if m["speed"] > 1.0:
+        assert item["waypoints"][0, 1] < 0
+    tp = to_code_frame(m["x_command"] - m["x"], m["y_command"] - m["y"], m["theta"])
+    assert np.allclose(item["target_point"].numpy(), tp)
+
+
+def test_code_frame_convention() -> None:
+    # facing east (theta 0): a point 10 m ahead → (0, −10); 3 m to the right (+y, south) → (3, 0)
+    assert np.allclose(to_code_frame(10.0, 0.0, 0.0), (0.0, -10.0))
+    assert np.allclose(to_code_frame(0.0, 3.0, 0.0), (3.0, 0.0))
+    assert np.allclose(to_code_frame(0.0, -10.0, -math.pi / 2), (0.0, -10.0))  # facing north
+
+
+class _Toy(torch.nn.Module):
+    """A tiny two-head network with the shared parameters the weightings look for."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.cvt = torch.nn.Module()
+        self.cvt.mlp = torch.nn.Linear(4, 4)
+        self.necks_net = torch.nn.Sequential(torch.nn.Conv2d(4, 4, 1))
+        self.head = torch.nn.Linear(4, 8)
+
+    def forward(self, x: torch.Tensor) -> dict[str, torch.Tensor]:
+        h = self.cvt.mlp(x)
+        n = self.necks_net(h[:, :, None, None])[:, :, 0, 0]
+        return {"a": self.head(h), "b": self.head(n)}
+
+
+def _toy_losses(model: _Toy, x: torch.Tensor) -> dict[str, torch.Tensor]:
+    o = model(x)
+    backbone = {"seg", "red_light", "speed"}
+    return {t: ((o["a"] if t in backbone else o["b"])[:, i] - (i + 1)).abs().mean() * (1 + 3 * i)
+            for i, t in enumerate(TASKS)}
+
+
+def test_mgn_as_coded_barely_moves_the_weights_but_gradnorm_does() -> None:
+    torch.manual_seed(0)
+    x = torch.randn(16, 4)
+    out = {}
+    for mode in ("mgn", "gradnorm"):
+        model = _Toy()
+        mtl = TaskWeighting(mode, model, lr=0.05)
+        opt = torch.optim.SGD(model.parameters(), lr=0.01)
+        for step in range(20):
+            losses = _toy_losses(model, x)
+            opt.zero_grad()
+            mtl.total(losses).backward(retain_graph=True)
+            mtl.step(losses, first_batch=step == 0, last_batch=step % 5 == 4)
+            opt.step()
+        out[mode] = mtl.weights.detach().numpy()
+        assert out[mode].sum() == pytest.approx(sum(INITIAL_WEIGHTS), rel=1e-5)  # renormalised
+        assert out[mode][TASKS.index("stop_sign")] == 0.0
+    assert np.allclose(out["mgn"], INITIAL_WEIGHTS, atol=1e-6), "as coded, L_grad has no gradient to w"
+    assert np.abs(out["gradnorm"] - np.array(INITIAL_WEIGHTS)).max() > 1e-3, "GradNorm moves the weights"
+
+
+@pytest.mark.parametrize("config", ["lite", "paper"])
+def test_one_step_lowers_the_loss_on_a_fixed_batch(tiny_set: Path, config: str) -> None:
+    from torch.utils.data import DataLoader
+
+    from agents.letfuser import build_model
+
+    torch.manual_seed(0)
+    ds = LeTFuserDataset(route_folders(tiny_set))
+    batch = next(iter(DataLoader(ds, batch_size=2, shuffle=False)))
+    model = build_model(config)
+    model.train()
+    opt = torch.optim.SGD(model.parameters(), lr=1e-4)
+    w = torch.tensor(INITIAL_WEIGHTS)
+
+    def loss() -> torch.Tensor:
+        ls = task_losses(model(batch["rgb"], batch["depth"], batch["target_point"], batch["speed"], batch["command"]),
+                         batch)
+        return sum(w[i] * ls[t] for i, t in enumerate(TASKS))
+
+    before = loss()
+    opt.zero_grad()
+    before.backward()
+    opt.step()
+    with torch.no_grad():
+        after = loss()
+    assert float(after) < float(before.detach())
+
+
+def test_train_cli_checkpoints_and_resumes(tiny_set: Path, tmp_path: Path) -> None:
+    from letfuser_bench.train import main
+
+    out = tmp_path / "run"
+    assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
+                 "--max-frames", "8", "--batch-size", "4", "--quiet"]) == 0
+    assert (out / "best.safetensors").exists() and (out / "last.pt").exists() and (out / "curves.png").exists()
+    assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "2", "--out", str(out),
+                 "--max-frames", "8", "--batch-size", "4", "--resume", str(out / "last.pt"), "--quiet"]) == 0
+    log = [json.loads(l) for l in (out / "log.jsonl").read_text().splitlines()]
+    assert [r["epoch"] for r in log] == [1, 2]
+    assert set(log[-1]["metrics"]) == {"Acc_TL", "MAE_SP", "BCE_SEG", "MAE_WP", "MAE_ST", "MAE_TH", "MAE_BR"}
+    assert main(["--config", "huge", "--data", str(tiny_set)]) == 2
