@@ -205,7 +205,7 @@ class DrivingEnv(gym.Env):
         self._progress_index = 0
         self._timeout = int(0.8 * r.length + 5)
         self._still_time = 0.0
-        self._last_collision: dict[int, float] = {}
+        self._last_collision: dict[tuple[int, int], float] = {}
         self._red_seen: set[int] = set()
         self._last_control = np.zeros(3)
         self.last_collisions = []
@@ -256,7 +256,7 @@ class DrivingEnv(gym.Env):
         self._progress_index = k
         reward = 0.1 * float(r.cum[k] - r.cum[old])
         for c in collisions:
-            key = hash((int(c.cls), c.other_id))
+            key = (int(c.cls), c.other_id)
             if w.time - self._last_collision.get(key, -np.inf) > 5.0:
                 reward -= 10.0
             self._last_collision[key] = w.time

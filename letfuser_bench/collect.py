@@ -78,7 +78,7 @@ def collect_route(job: CollectJob) -> tuple[str, int, str]:
     folder = _folder(job, pr.town, pr.id)
     if (folder / "done").exists():
         return str(folder), len(list((folder / "measurements").glob("*.json"))), "skipped"
-    seed = route_seed(job.seed, job.route_index, hash(job.scenario) % 1000)
+    seed = route_seed(job.seed, job.route_index, {"1WN": 0, "1WA": 1}[job.scenario])
     rng = np.random.default_rng(seed)
     density = TrafficDensity.named(DENSITIES[int(rng.integers(len(DENSITIES)))])
     env = DrivingEnv(town=pr.town, scenario=job.scenario, route=RouteSpec(pr.dense, list(pr.events), pr.id),

@@ -262,7 +262,7 @@ def build_scenery(town) -> Scenery:
         if obj.kind == "tree":
             # canopy
             b.add_box(obj.center[0], obj.center[1], obj.z1, 3.2, 3.2, 3.0, obj.yaw + 0.4, Tag.VEGETATION,
-                      _shade((70, 120, 45), 0.9 + 0.2 * ((hash(obj.center) % 10) / 10)))
+                      _shade((70, 120, 45), 0.9 + 0.02 * (int(abs(7 * obj.center[0] + 13 * obj.center[1])) % 10)))
         if obj.kind == "lamp":
             b.add_box(obj.center[0], obj.center[1], obj.z1 - 0.2, 0.6, 0.3, 0.2, obj.yaw, Tag.POLE, (200, 200, 180))
     mesh = b.build()
