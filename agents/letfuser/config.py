@@ -330,19 +330,19 @@ def paper_config() -> LeTFuserConfig:
 
 
 def lite_config() -> LeTFuserConfig:
-    """The same architecture scaled down for CPU training and CI (0.63 M parameters).
+    """The same architecture scaled down for CPU training and CI (0.61 M parameters).
 
-    Sized for a batch-1 forward of ≤ 20 ms on 2 CPU threads, where the fixed
-    cost of the full-resolution maps (23×160×768 segmentation and SDC)
-    dominates. Level-1 stride 8 (instead of 4) keeps stage-1 attention cheap
-    (its keys and values are further strided by 4); the SDC encoder
-    correspondingly reaches stride 32, from a stride-8 patchifying stem (8×8
-    kernel: every SDC cell is seen). Stage 3 and the heads are comparatively
-    wide because at 5×24 tokens width costs little time.
+    Sized for a batch-1 forward well under 20 ms on 2 CPU threads, where the
+    fixed cost of the full-resolution maps (23×160×768 segmentation and SDC)
+    and the per-operator overhead dominate. Level-1 stride 8 (instead of 4);
+    stage 1 is its convolutional token embedding only (no transformer block),
+    stages 2 and 3 have one block each; the SDC encoder reaches stride 32 from
+    a stride-8 patchifying stem (8×8 kernel: every SDC cell is seen) through
+    five single-block MBConv stages without expansion. Stage 3 and the heads
+    are comparatively wide because at 5×24 tokens width costs little time.
     """
     cvt = (
-        CvTStageConfig(embed_dim=16, depth=1, num_heads=1, patch_size=8, patch_stride=8, patch_padding=0,
-                       mlp_ratio=2.0, kv_stride=4),
+        CvTStageConfig(embed_dim=16, depth=0, num_heads=1, patch_size=8, patch_stride=8, patch_padding=0),
         CvTStageConfig(embed_dim=48, depth=1, num_heads=2, patch_size=3, patch_stride=2, patch_padding=1),
         CvTStageConfig(
             embed_dim=128, depth=1, num_heads=4, patch_size=3, patch_stride=2, patch_padding=1,
@@ -357,7 +357,7 @@ def lite_config() -> LeTFuserConfig:
         stage_strides=(8, 1, 2, 2, 1, 1, 2, 1),
         channel_override=(8, 8, 16, 24, 32, 48, 96, 160, 640),
         layers_override=(1, 1, 1, 1, 1, 1, 1),
-        expand_override=(1, 3, 3, 3, 3, 3, 3),
+        expand_override=(1, 1, 1, 1, 1, 1, 1),
     )
     return LeTFuserConfig(
         name="lite",

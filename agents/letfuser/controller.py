@@ -5,8 +5,8 @@ MLP branch's controls, and the rules that combine them (``one_of``,
 """
 from __future__ import annotations
 
+from agents.pid import PIDController
 import math
-from collections import deque
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -19,34 +19,6 @@ CONTROL_MODES: tuple[str, ...] = ("one_of", "both_must", "pid_only", "mlp_only")
 # lws = [wp, steer, throttle, brake]; cw_pid[i] = lws[0] / (lws[0] + lws[i+1]) ≈ 0.5.
 _LWS = (0.999884128570556, 1.00005769729614, 0.999974191188812, 1.00002384185791)
 _CW_PID = tuple(_LWS[0] / (_LWS[0] + w) for w in _LWS[1:])
-
-
-class PIDController:
-    """Discrete PID: ``u = K_P·e + K_I·mean(window) + K_D·(e_t − e_{t−1})``.
-
-    The window holds the last ``n`` errors and starts as ``n`` zeros (so the
-    integral ramps up over ``n`` calls), exactly as the code's controller.
-    Call :meth:`step` once per tick.
-    """
-
-    def __init__(self, k_p: float = 1.0, k_i: float = 0.0, k_d: float = 0.0, n: int = 20) -> None:
-        self.k_p, self.k_i, self.k_d = float(k_p), float(k_i), float(k_d)
-        self.n = int(n)
-        self._window: deque[float] = deque([0.0] * self.n, maxlen=self.n)
-
-    def reset(self) -> None:
-        """Clear the error history."""
-        self._window = deque([0.0] * self.n, maxlen=self.n)
-
-    def step(self, error: float) -> float:
-        """Push ``error`` and return the control output."""
-        self._window.append(float(error))
-        if len(self._window) >= 2:
-            integral = sum(self._window) / len(self._window)
-            derivative = self._window[-1] - self._window[-2]
-        else:
-            integral = derivative = 0.0
-        return self.k_p * error + self.k_i * integral + self.k_d * derivative
 
 
 @dataclass(frozen=True)

@@ -51,7 +51,10 @@ DEFAULT_RIG = CameraRig()
 def letfuser_sensors(rig: CameraRig = DEFAULT_RIG) -> list[dict[str, Any]]:
     """The sensor list (leaderboard dicts): 3 RGB + 3 depth cameras, GNSS, IMU, speedometer.
 
-    Camera ids are ``rgb_<pos>`` / ``depth_<pos>``; the others ``gps``, ``imu``, ``speed``.
+    Camera ids are ``rgb_<pos>`` / ``depth_<pos>``; the others ``gps``, ``imu``,
+    ``speed``. Six cameras exceed leaderboard 1.0's limit of four; the benchmark
+    admits them through a relaxed track limit. This is the one place the suite
+    is defined.
     """
     sensors: list[dict[str, Any]] = []
     for kind in ("rgb", "depth"):
