@@ -5,12 +5,14 @@ MLP branch's controls, and the rules that combine them (``one_of``,
 """
 from __future__ import annotations
 
-from agents.pid import PIDController
 import math
 from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
+
+from agents.pid import PIDController
+
 
 ControlMode = Literal["one_of", "both_must", "pid_only", "mlp_only"]
 CONTROL_MODES: tuple[str, ...] = ("one_of", "both_must", "pid_only", "mlp_only")
