@@ -168,7 +168,7 @@ class ExpertAgent(AutonomousAgent):
                 self._stopped_at.add(lane)
                 continue
             if -0.5 < d_front <= 10.0:
-                cap = min(cap, math.sqrt(2.0 * 1.0 * max(d_front - 0.8, 0.0)))
+                cap = min(cap, math.sqrt(2.0 * 1.0 * max(d_front - 1.5, 0.0)))
         return cap
 
     def _junction_busy(self, approach_lane: int) -> bool:

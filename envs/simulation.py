@@ -184,7 +184,7 @@ class World:
         s = self.ego.state
         half = 0.5 * self.ego_params.length
         out = [ObstacleEntry(lane, ss, half, s.speed)
-               for lane, ss, lat, dist in self.town.lanes.project_per_lane(s.position, 3.0)]
+               for lane, ss, lat, dist in self.town.lanes.project_per_lane(s.position, 2.2)]
         veh = self.traffic.vehicles
         idx = veh.active
         if idx.size == 0:
@@ -202,6 +202,14 @@ class World:
         pos, yaw = L.pose(lane, s_f, np.repeat(veh.lat[near] + veh.lat_bias[near], t))
         c = box_corners_2d(pos, np.repeat(veh.length[near], t), np.repeat(veh.width[near], t), yaw)
         hit = boxes_overlap(np.repeat(ego_c[None], m * t, 0), c).reshape(m, t)
+        # an NPC already inside a junction must clear it: against a standing ego it only
+        # yields to a real (unenlarged) overlap, or the two would wait for each other
+        inside = L.junction[veh.lane[near]] >= 0
+        if s.speed < 0.1 and inside.any():
+            tight = box_corners_2d(np.array([[s.x, s.y]]), np.array([self.ego_params.length + 0.1]),
+                                   np.array([self.ego_params.width + 0.1]), np.array([s.yaw]))[0]
+            hit_tight = boxes_overlap(np.repeat(tight[None], m * t, 0), c).reshape(m, t)
+            hit = np.where(inside[:, None], hit_tight, hit)
         for row in np.flatnonzero(hit.any(axis=1)):
             k = row * t + int(np.argmax(hit[row]))
             out.append(ObstacleEntry(int(lane[k]), float(s_f[k]) + 0.5 * veh.length[near[row]] + 0.1, 0.1, 0.0))

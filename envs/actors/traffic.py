@@ -13,7 +13,9 @@ from envs.world.geometry import BoxSet
 from envs.world.signals import SignalTiming, TrafficLights
 from envs.world.town import Town
 
-__all__ = ["TrafficDensity", "Traffic"]
+__all__ = ["TrafficDensity", "Traffic", "MAX_VEHICLES_PER_KM"]
+
+MAX_VEHICLES_PER_KM = 8.0  #: cap on background vehicles per km of street lanes in the whole town
 
 
 @dataclass(frozen=True)
@@ -87,6 +89,9 @@ class Traffic:
         self.frame = 0
         self._obstacles: list[ObstacleEntry] = []
         self._ego_xy: np.ndarray | None = None
+        # small towns cannot hold a big town's traffic: at most MAX_VEHICLES_PER_KM per km of street lanes
+        street_km = float(town.graph.lanes.length[town.graph.lanes.junction < 0].sum()) / 1000.0
+        self._vehicle_caps = (max(1, int(MAX_VEHICLES_PER_KM * street_km)), max(1, int(0.25 * MAX_VEHICLES_PER_KM * street_km)))
         cws = town.sidewalks.crosswalks
         self._cw_centres = np.array([c.ends.mean(axis=0) for c in cws]).reshape(-1, 2)
         self._cw_unsignalised = np.array([not c.signalised for c in cws], bool)
@@ -131,11 +136,12 @@ class Traffic:
             ped.retire(pidx[far])
         min_d = 12.0 if first else d.spawn_min_distance
         idx = veh.active
+        cap_v, cap_c = self._vehicle_caps
         n_cyc = int(np.sum(veh.kind[idx] == Kind.CYCLIST))
         n_motor = idx.size - n_cyc
         budget = 200 if first else 2  # spawns per call
-        self._spawn_vehicles(centre, d.vehicles - n_motor, min_d, cyclist=False, budget=budget)
-        self._spawn_vehicles(centre, d.cyclists - n_cyc, min_d, cyclist=True, budget=budget)
+        self._spawn_vehicles(centre, min(d.vehicles, cap_v) - n_motor, min_d, cyclist=False, budget=budget)
+        self._spawn_vehicles(centre, min(d.cyclists, cap_c) - n_cyc, min_d, cyclist=True, budget=budget)
         self._spawn_pedestrians(centre, d.pedestrians - ped.active.size, min_d, budget=budget)
 
     def _spawn_vehicles(self, centre: np.ndarray, missing: int, min_d: float, cyclist: bool, budget: int) -> None:
