@@ -310,24 +310,16 @@ class DrivingEnv(gym.Env):
     def _observe(self) -> dict[str, Any]:
         if self.observation_mode == "letfuser":
             return self._observe_letfuser()
-        data = self.read_sensors()
-        if self.observation_mode == "sensors":
-            obs = {}
-            for sid, (_, value) in data.items():
-                if sid not in self.observation_space.spaces:
-                    continue
+        obs = {}
+        for sid, (_, value) in self.read_sensors().items():
+            if sid in self.observation_space.spaces:
                 obs[sid] = np.array([value["speed"]], np.float32) if isinstance(value, dict) else value
-            return obs
-        raise AssertionError("unreachable")
+        return obs
 
     def render_rig(self) -> dict[str, np.ndarray]:
         """The LeTFuser rig's strips for the current tick, whatever the observation mode:
         ``rgb`` (160, 768, 3) uint8, ``depth`` (160, 768) float32 [m], ``semantics`` (160, 768) uint8."""
-        f = self._rig.render_cameras(self.kinematics(), self.world.boxes(), self.lighting)
-        sides = ("left", "front", "right")
-        return {"rgb": build_strip("rgb", *(f[f"rgb_{s}"].bgra for s in sides)),
-                "depth": build_strip("depth", *(f[f"depth_{s}"].depth for s in sides)).astype(np.float32),
-                "semantics": build_strip("semantic", *(f[f"semantics_{s}"].semantic for s in sides))}
+        return _strips(self._rig.render_cameras(self.kinematics(), self.world.boxes(), self.lighting))
 
     def _observe_letfuser(self) -> dict[str, Any]:
         """The default observation, from the raw camera frames (no CARLA encoding needed)."""
@@ -336,8 +328,8 @@ class DrivingEnv(gym.Env):
         f = self._rig.render_cameras(ego, w.boxes(), self.lighting)
         self._last_frames = f
         self._last_input = {}
-        rgb = build_strip("rgb", *(f[f"rgb_{s}"].bgra for s in ("left", "front", "right")))
-        depth = build_strip("depth", *(f[f"depth_{s}"].depth for s in ("left", "front", "right")))
+        strips = _strips(f, semantics=False)
+        rgb, depth = strips["rgb"], strips["depth"]
         lat, lon, _ = gnss_from_location(ego.x, ego.y, 0.0)
         compass = compass_from_yaw(ego.yaw)
         target, command = self._target_and_command()
@@ -399,9 +391,8 @@ class DrivingEnv(gym.Env):
             f = self._last_frames
         else:
             _, f = self._rig.read_with_frames(self.kinematics(), w.boxes(), w.frame, self.lighting)
-        rgb = build_strip("rgb", *(f[f"rgb_{s}"].bgra for s in ("left", "front", "right")))
-        depth = build_strip("depth", *(f[f"depth_{s}"].depth for s in ("left", "front", "right")))
-        sem = build_strip("semantic", *(f[f"semantics_{s}"].semantic for s in ("left", "front", "right")))
+        strips = _strips(f)
+        rgb, depth, sem = strips["rgb"], strips["depth"], strips["semantics"]
         d = np.clip(np.log1p(depth) / np.log1p(100.0), 0, 1)
         depth_img = cv2.applyColorMap((255 * (1 - d)).astype(np.uint8), cv2.COLORMAP_MAGMA)[:, :, ::-1]
         left = np.concatenate([rgb, depth_img, colorize(sem)], axis=0)  # 480 × 768
@@ -423,6 +414,13 @@ class DrivingEnv(gym.Env):
         return np.ascontiguousarray(np.concatenate([left, right], axis=1))
 
 
-def gnss_of(x: float, y: float) -> tuple[float, float, float]:
-    """CARLA Mercator (reference 0, 0) of a world position [m]."""
-    return gnss_from_location(x, y, 0.0)
+
+def _strips(frames: dict[str, Any], semantics: bool = True) -> dict[str, np.ndarray]:
+    """The LeTFuser strips from the rig's raw camera frames: ``rgb`` (160, 768, 3) uint8,
+    ``depth`` (160, 768) float32 [m] and, if asked, ``semantics`` (160, 768) uint8."""
+    sides = ("left", "front", "right")
+    out = {"rgb": build_strip("rgb", *(frames[f"rgb_{s}"].bgra for s in sides)),
+           "depth": build_strip("depth", *(frames[f"depth_{s}"].depth for s in sides)).astype(np.float32)}
+    if semantics:
+        out["semantics"] = build_strip("semantic", *(frames[f"semantics_{s}"].semantic for s in sides))
+    return out

@@ -80,7 +80,3 @@ def make_town(name: str) -> Town:
         _CACHE[key] = Town(spec, graph, build_sidewalks(spec, graph))
     return _CACHE[key]
 
-
-def lane_ids_near(town: Town, xy: np.ndarray, radius: float) -> np.ndarray:
-    """Lane ids with a point within ``radius`` [m] of ``xy``."""
-    return town.graph.lanes.lanes_near(np.asarray(xy, np.float64), radius)
