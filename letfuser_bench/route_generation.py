@@ -12,6 +12,10 @@ Each route carries 1WA scenario triggers (2.0 layout); 1WN ignores them.
 from __future__ import annotations
 
 import argparse
+import hashlib
+import json
+import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,8 +24,12 @@ import numpy as np
 from envs.world.network import SIGNAL
 from envs.world.town import TRAIN_TOWNS, Town, make_town
 from letfuser_bench.routes import RouteDefinition, plan, write_route_file
+from letfuser_bench.scoring.statistics import STATUS_COMPLETED
 
-__all__ = ["RouteSetSpec", "SETS", "generate_set", "main"]
+__all__ = ["RouteSetSpec", "SETS", "generate_set", "expert_status", "file_digest", "main", "VERIFIED_FILE"]
+
+VERIFIED_FILE = "verified.json"
+"""Per route file: its SHA-256 and the expert's 1WN status on each route (written by this script)."""
 
 
 @dataclass(frozen=True)
@@ -129,60 +137,164 @@ def _events(town: Town, dense, rng: np.random.Generator, n_events: int) -> list[
     return [(f"{t}_{n}", t, dense.points[k]) for n, (t, k) in enumerate(out)]
 
 
-def generate_set(spec: RouteSetSpec) -> list[tuple[str, str, np.ndarray, float, list]]:
-    """Routes of one set, deterministic in ``spec.seed``."""
-    town = make_town(spec.town)
-    rng = np.random.default_rng(spec.seed)
-    routes = []
-    has_highway = any(st.plan.kind == "highway" for st in town.graph.streets)
-    n_highway = int(round(spec.highway_share * spec.count)) if has_highway else 0
-    moves_seen: set[str] = set()
-    attempts = 0
-    while len(routes) < spec.count:
-        attempts += 1
-        if attempts > 200000:
-            raise RuntimeError(f"could not generate {spec.file}")
-        want_hw = len(routes) < n_highway
-        pieces = _walk(town, rng, spec, want_hw)
+def _draw(town: Town, rng: np.random.Generator, spec: RouteSetSpec, want_highway: bool) -> tuple:
+    """The next candidate route of the seeded stream: (town, keypoints, first yaw, triggers)."""
+    for _ in range(200000):
+        pieces = _walk(town, rng, spec, want_highway)
         if pieces is None:
             continue
         kp = _keypoints(town, pieces)
         first_yaw = float(town.lanes.heading(np.array([pieces[0][0]]), np.array([pieces[0][1]]))[0])
-        rid = str(len(routes))
         try:
-            planned = plan(RouteDefinition(rid, spec.town, kp, first_yaw, ()))
+            planned = plan(RouteDefinition("candidate", spec.town, kp, first_yaw, ()))
         except ValueError:
             continue
         walk_len = sum(s1 - s0 for _, s0, s1 in pieces)
         if abs(planned.dense.length - walk_len) > 0.05 * walk_len:
             continue  # the planner would take another way: keep only routes it reproduces
-        moves = {town.lanes.movement[int(l)] for l in np.unique(planned.dense.lanes) if town.lanes.junction[int(l)] >= 0}
-        moves_seen |= moves
         n_ev = int(rng.integers(spec.events_per_route[0], spec.events_per_route[1] + 1))
-        scen = _events(town, planned.dense, rng, n_ev)
-        routes.append((rid, spec.town, kp, first_yaw, scen))
-    return routes
+        return spec.town, kp, first_yaw, _events(town, planned.dense, rng, n_ev)
+    raise RuntimeError(f"could not generate a route for {spec.file}")
 
 
-def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description="Generate LeTFuser bench's route sets (seeded).")
+def expert_status(route: tuple, slot: int) -> tuple[int, str, float]:
+    """Run the expert in 1WN on ``route`` as route number ``slot`` of its file (the harness's
+    default seed 0, so the same run as ``python -m letfuser_bench.run --agent expert``).
+    Returns (slot, status, route completion [%])."""
+    from agents.expert import ExpertAgent
+    from letfuser_bench.evaluator import RouteJob, run_route
+
+    import tempfile
+
+    from letfuser_bench.routes import parse_route_file
+
+    with tempfile.TemporaryDirectory() as tmp:  # through the XML, so the run sees the written digits
+        path = Path(tmp) / "route.xml"
+        write_route_file(path, [route])
+        planned = plan(parse_route_file(path)[0], path)
+    job = RouteJob(index=slot, route=planned, agent_spec="expert", agent_config="", scenario="1WN", seed=0,
+                   repetition=0)
+    rec = run_route(job, ExpertAgent).record
+    return slot, rec["status"], float(rec["scores"]["score_route"])
+
+
+def _statuses(routes: list[tuple], slots: list[int], workers: int) -> dict[int, tuple[str, float]]:
+    args = [(routes[k], k) for k in slots]
+    if workers <= 1 or len(args) <= 1:
+        out = [expert_status(*a) for a in args]
+    else:
+        import multiprocessing as mp
+
+        with mp.get_context("fork").Pool(workers, maxtasksperchild=8) as pool:
+            out = pool.starmap(expert_status, args)
+    return {slot: (status, rc) for slot, status, rc in out}
+
+
+def generate_set(spec: RouteSetSpec, verify_workers: int = 0) -> tuple[list[tuple], dict[int, tuple[str, float]]]:
+    """Routes of one set, deterministic in ``spec.seed``: [(id, town, keypoints, yaw, triggers)].
+
+    With ``verify_workers`` > 0 the expert drives every route in 1WN (in that many processes)
+    and a route it does not complete is replaced, in its slot, by the next candidate of the
+    seeded stream, so the routes it completes keep their ids and seeds and the result does not
+    depend on the number of workers. Returns the routes and {slot: (status, RC)}.
+    """
+    town = make_town(spec.town)
+    rng = np.random.default_rng(spec.seed)
+    has_highway = any(st.plan.kind == "highway" for st in town.graph.streets)
+    n_highway = int(round(spec.highway_share * spec.count)) if has_highway else 0
+    routes = [(str(k),) + _draw(town, rng, spec, k < n_highway) for k in range(spec.count)]
+    if verify_workers <= 0:
+        return routes, {}
+    results = _statuses(routes, list(range(spec.count)), verify_workers)
+    for _ in range(30):
+        failed = sorted(k for k, (status, _) in results.items() if status != STATUS_COMPLETED)
+        if not failed:
+            return routes, dict(sorted(results.items()))
+        for k in failed:
+            print(f"{spec.file}: route {k} {results[k][0]} (RC {results[k][1]:.1f}); drawing another", file=sys.stderr)
+            routes[k] = (str(k),) + _draw(town, rng, spec, k < n_highway)
+        results.update(_statuses(routes, failed, verify_workers))
+    raise RuntimeError(f"{spec.file}: the expert keeps failing routes {failed}; check the town or the expert")
+
+
+def file_digest(path: Path) -> str:
+    """SHA-256 of a route file (what the verification record is tied to)."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def write_verification(out: Path, file: str, results: dict[int, tuple[str, float]]) -> None:
+    """Record in ``<out>/verified.json`` that the expert completed every route of ``file`` (atomic)."""
+    rec_path = out / VERIFIED_FILE
+    data = json.loads(rec_path.read_text()) if rec_path.exists() else {}
+    data[file] = {"sha256": file_digest(out / file), "agent": "expert", "scenario": "1WN", "seed": 0,
+                  "routes": {str(k): {"status": st, "route_completion": round(rc, 2)} for k, (st, rc) in results.items()}}
+    tmp = rec_path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(dict(sorted(data.items())), indent=1) + "\n")
+    os.replace(tmp, rec_path)
+
+
+def _routes_of_file(path: Path) -> list[tuple]:
+    from letfuser_bench.routes import parse_route_file
+
+    return [(d.id, d.town, d.keypoints, d.first_yaw, [(n, t, np.asarray(xy)) for n, t, xy in d.scenarios])
+            for d in parse_route_file(path)]
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="Generate LeTFuser bench's route sets (seeded); with --workers N > 0 "
+                                 "keep only routes the expert completes in 1WN and record that in verified.json.")
     ap.add_argument("--out", default=str(Path(__file__).resolve().parent.parent / "routes"), help="output folder")
     ap.add_argument("--only", default="", help="comma-separated file names to generate (default: all)")
+    ap.add_argument("--workers", default="2", help="expert verification processes (0: generate without verifying)")
+    ap.add_argument("--verify-only", action="store_true",
+                    help="do not generate: run the expert on the existing files and record the result")
     args = ap.parse_args(argv)
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     only = {x for x in args.only.split(",") if x}
+    names = {spec.file for spec in SETS}
+    try:
+        workers = int(args.workers)
+        if workers < 0:
+            raise ValueError
+    except ValueError:
+        print(f"error: --workers {args.workers!r}: give a whole number >= 0", file=sys.stderr)
+        return 2
+    if only - names:
+        print(f"error: --only: unknown set(s) {', '.join(sorted(only - names))}; valid: {', '.join(sorted(names))}",
+              file=sys.stderr)
+        return 2
+    if args.verify_only and workers == 0:
+        print("error: --verify-only needs --workers >= 1", file=sys.stderr)
+        return 2
+    out.mkdir(parents=True, exist_ok=True)
+    failed_sets = []
     for spec in SETS:
         if only and spec.file not in only:
             continue
-        routes = generate_set(spec)
-        write_route_file(out / spec.file, routes)
-        lengths = []
-        for rid, town, kp, yaw, scen in routes:
-            lengths.append(plan(RouteDefinition(rid, town, kp, yaw, ())).dense.length)
+        if args.verify_only:
+            if not (out / spec.file).is_file():
+                print(f"error: --verify-only: {out / spec.file} does not exist; generate it first", file=sys.stderr)
+                return 2
+            routes = _routes_of_file(out / spec.file)
+            results = _statuses(routes, list(range(len(routes))), workers)
+        else:
+            routes, results = generate_set(spec, verify_workers=workers)
+            write_route_file(out / spec.file, routes)
+        if results:
+            write_verification(out, spec.file, results)
+        lengths = [plan(RouteDefinition(r[0], r[1], r[2], r[3], ())).dense.length for r in routes]
+        done = sum(st == STATUS_COMPLETED for st, _ in results.values())
+        if results and done < len(routes):
+            failed_sets.append(spec.file)
         print(f"{spec.file}: {len(routes)} routes, {min(lengths):.0f}–{max(lengths):.0f} m, "
-              f"{sum(len(r[4]) for r in routes)} scenario triggers")
+              f"{sum(len(r[4]) for r in routes)} scenario triggers"
+              + (f"; expert completed {done}/{len(routes)} in 1WN" if results else ""))
+    if failed_sets:
+        print(f"the expert did not complete every route of {', '.join(failed_sets)} (see verified.json)",
+              file=sys.stderr)
+        return 1
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -173,16 +173,21 @@
     </scenarios>
   </route>
   <route id="11" town="Town02">
-    <waypoint x="23.470" y="-1.422" z="0.0" pitch="0.0" roll="0.0" yaw="175.208" />
+    <waypoint x="-1.500" y="28.784" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
     <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="86.500" y="42.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="57.349" y="-1.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="8.532" y="161.469" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="83.500" y="98.852" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S5_0" type="S5">
-        <trigger_point x="5.161" y="7.745" z="0.0" yaw="0.0" />
+      <scenario name="Jaywalker_0" type="Jaywalker">
+        <trigger_point x="83.500" y="96.538" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="DoubleGreen_1" type="DoubleGreen">
-        <trigger_point x="49.494" y="86.500" z="0.0" yaw="0.0" />
+      <scenario name="S2_1" type="S2">
+        <trigger_point x="65.085" y="168.500" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S4_2" type="S4">
+        <trigger_point x="49.606" y="86.500" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
@@ -526,18 +531,17 @@
     </scenarios>
   </route>
   <route id="32" town="Town02">
-    <waypoint x="119.791" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="163.590" y="6.410" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="6.410" y="6.409" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="42.500" y="86.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="83.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="113.464" y="171.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="38.043" y="-1.500" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
+    <waypoint x="6.410" y="163.590" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="86.500" y="127.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="42.500" y="83.500" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="6.419" y="163.599" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="S5_0" type="S5">
-        <trigger_point x="24.021" y="-1.458" z="0.0" yaw="0.0" />
+      <scenario name="S6_0" type="S6">
+        <trigger_point x="21.064" y="-1.131" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S4_1" type="S4">
-        <trigger_point x="83.500" y="134.322" z="0.0" yaw="0.0" />
+      <scenario name="S8_1" type="S8">
+        <trigger_point x="86.500" y="120.487" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>

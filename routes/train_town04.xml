@@ -261,18 +261,21 @@
     </scenarios>
   </route>
   <route id="16" town="Town04">
-    <waypoint x="-5.250" y="164.469" z="0.0" pitch="0.0" roll="0.0" yaw="90.000" />
-    <waypoint x="12.306" y="414.751" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
-    <waypoint x="239.379" y="425.250" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="196.216" y="278.250" z="0.0" pitch="0.0" roll="0.0" yaw="180.000" />
+    <waypoint x="151.750" y="210.000" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
+    <waypoint x="151.750" y="15.000" z="0.0" pitch="0.0" roll="0.0" yaw="0.000" />
     <scenarios>
-      <scenario name="Jaywalker_0" type="Jaywalker">
-        <trigger_point x="-5.250" y="210.469" z="0.0" yaw="0.0" />
+      <scenario name="S4_0" type="S4">
+        <trigger_point x="186.216" y="278.250" z="0.0" yaw="0.0" />
       </scenario>
       <scenario name="S3_1" type="S3">
-        <trigger_point x="-4.806" y="384.449" z="0.0" yaw="0.0" />
+        <trigger_point x="151.750" y="236.228" z="0.0" yaw="0.0" />
       </scenario>
-      <scenario name="S2_2" type="S2">
-        <trigger_point x="36.267" y="424.900" z="0.0" yaw="0.0" />
+      <scenario name="DoubleGreen_2" type="DoubleGreen">
+        <trigger_point x="151.750" y="176.228" z="0.0" yaw="0.0" />
+      </scenario>
+      <scenario name="S5_3" type="S5">
+        <trigger_point x="151.750" y="92.228" z="0.0" yaw="0.0" />
       </scenario>
     </scenarios>
   </route>
