@@ -20,6 +20,13 @@ from enum import Enum, IntEnum
 from typing import Any
 
 
+class AgentInputError(ValueError):
+    """A file the user hands an agent (config, weights) is missing or wrong.
+
+    The harness refuses such a run up front (one message, exit status 2) instead of
+    recording every route as "Agent couldn't be set up"."""
+
+
 class RoadOption(IntEnum):
     """Navigation commands (CARLA ``agents.navigation.local_planner.RoadOption``)."""
 

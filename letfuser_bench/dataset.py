@@ -35,11 +35,18 @@ def to_code_frame(dx: float, dy: float, theta: float) -> tuple[float, float]:
     return right, -fwd
 
 
-def route_folders(root: str | Path, towns: set[str] | None = None, exclude: set[str] | None = None) -> list[Path]:
-    """Finished route folders under ``root`` (a ``done`` marker), filtered by town."""
+def route_folders(root: str | Path, towns: set[str] | None = None, exclude: set[str] | None = None,
+                  completed_only: bool = True) -> list[Path]:
+    """Finished route folders under ``root`` (a ``done`` marker), filtered by town.
+
+    With ``completed_only`` a route the expert did not complete (blocked, timed out) is left
+    out: its last minutes are the expert standing in a deadlock, not driving worth imitating.
+    """
     out = []
     for d in sorted(Path(root).iterdir()):
         if not (d / "done").exists():
+            continue
+        if completed_only and json.loads((d / "done").read_text()).get("status") != "completed":
             continue
         town = d.name.split("_")[0]
         if towns is not None and town not in towns:

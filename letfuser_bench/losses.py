@@ -27,7 +27,8 @@ from typing import Any
 import torch
 import torch.nn.functional as F
 
-__all__ = ["TASKS", "INITIAL_WEIGHTS", "task_losses", "TaskWeighting", "shared_parameters", "dice_loss"]
+__all__ = ["TASKS", "INITIAL_WEIGHTS", "task_losses", "TaskWeighting", "shared_parameters", "dice_loss",
+           "segmentation_bce"]
 
 TASKS: tuple[str, ...] = ("seg", "wp", "steer", "throttle", "brake", "red_light", "stop_sign", "speed")
 INITIAL_WEIGHTS: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0)
@@ -40,12 +41,71 @@ def dice_loss(prob: torch.Tensor, target: torch.Tensor, smooth: float = 1e-7) ->
     return 1.0 - (2.0 * inter + smooth) / (prob.sum() + target.sum() + smooth)
 
 
-def task_losses(out: dict[str, torch.Tensor], batch: dict[str, torch.Tensor], n_classes: int = 23) -> dict[str, torch.Tensor]:
-    """The eight task losses (unweighted) of one batch."""
-    seg_t = F.one_hot(batch["semantics"].clamp(0, n_classes - 1), n_classes).permute(0, 3, 1, 2).float()
-    seg_p = out["segmentation"].clamp(1e-6, 1 - 1e-6)
+def segmentation_bce(prob: torch.Tensor, labels: torch.Tensor, eps: float = 1e-6) -> tuple[torch.Tensor, torch.Tensor]:
+    """BCE of sigmoid scores against the one-hot map of ``labels``, without building the one-hot map.
+
+    Equal to ``F.binary_cross_entropy(prob.clamp(eps, 1 - eps), one_hot(labels))`` summed per
+    sample, but it reads the (B, C, H, W) scores in a few passes instead of ten (the full-resolution
+    map dominates the training step otherwise). Returns (per-sample BCE sums (B,), the clamped
+    scores of the true class (B, 1, H, W)).
+    """
+    p = prob.clamp(eps, 1.0 - eps)
+    lab = labels.clamp(0, prob.shape[1] - 1).unsqueeze(1)
+    log_not = torch.log1p(-p)
+    p_true = p.gather(1, lab)
+    per_sample = -(log_not.sum(dim=(1, 2, 3)) + (torch.log(p_true) - log_not.gather(1, lab)).sum(dim=(1, 2, 3)))
+    return per_sample, p_true
+
+
+class _SegmentationLoss(torch.autograd.Function):
+    """BCE (mean) + (1 − Dice) of clamped scores against one-hot labels, with a hand-written
+    backward: at 23 × 160 × 768 scores per frame, autograd's chain of clamp, log1p, gather and
+    sum backward passes is most of a ``lite`` training step on a CPU."""
+
+    @staticmethod
+    def forward(ctx, prob: torch.Tensor, labels: torch.Tensor, eps: float, smooth: float) -> torch.Tensor:
+        per_sample, p_true = segmentation_bce(prob, labels, eps)
+        n = prob.numel()
+        p_sum = prob.clamp(eps, 1.0 - eps).sum()
+        denom = p_sum + float(labels.numel()) + smooth
+        inter = p_true.sum()
+        ctx.save_for_backward(prob, labels, p_true, inter, denom)
+        ctx.eps, ctx.smooth = eps, smooth
+        return per_sample.sum() / n + 1.0 - (2.0 * inter + smooth) / denom
+
+    @staticmethod
+    def backward(ctx, grad_out: torch.Tensor):
+        prob, labels, p_true, inter, denom = ctx.saved_tensors
+        eps, n = ctx.eps, prob.numel()
+        lab = labels.clamp(0, prob.shape[1] - 1).unsqueeze(1)
+        common = (2.0 * inter + ctx.smooth) / denom**2  # ∂(1 − Dice)/∂p for every score
+        # every score: ∂BCE/∂p = 1 / (N (1 − p)); the true class: −1 / (N p), and Dice adds −2 / denom
+        grad = torch.rsub(prob.clamp(eps, 1.0 - eps), 1.0).reciprocal_().mul_(1.0 / n).add_(common)
+        grad.scatter_(1, lab, p_true.reciprocal().mul_(-1.0 / n).add_(common - 2.0 / denom))
+        grad.masked_fill_((prob - 0.5).abs_() > 0.5 - eps, 0.0)  # clamp: no gradient outside [eps, 1 − eps]
+        return grad.mul_(grad_out), None, None, None
+
+
+def segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 1e-7,
+                      twice_differentiable: bool = False) -> torch.Tensor:
+    """BCE (mean over every score) + (1 − Dice over the batch) against the one-hot labels,
+    scores clamped to [1e-6, 1 − 1e-6].
+
+    The fast path's backward is first-order only; ``twice_differentiable`` builds the same
+    value from autograd operations (for a second-order step such as ``mgn``'s).
+    """
+    if not twice_differentiable:
+        return _SegmentationLoss.apply(prob, labels, 1e-6, smooth)
+    per_sample, p_true = segmentation_bce(prob, labels)
+    dice = 1.0 - (2.0 * p_true.sum() + smooth) / (prob.clamp(1e-6, 1 - 1e-6).sum() + float(labels.numel()) + smooth)
+    return per_sample.sum() / prob.numel() + dice
+
+
+def task_losses(out: dict[str, torch.Tensor], batch: dict[str, torch.Tensor],
+                twice_differentiable: bool = False) -> dict[str, torch.Tensor]:
+    """The eight task losses (unweighted) of one batch (see :func:`segmentation_loss`)."""
     return {
-        "seg": F.binary_cross_entropy(seg_p, seg_t) + dice_loss(seg_p, seg_t),
+        "seg": segmentation_loss(out["segmentation"], batch["semantics"], twice_differentiable=twice_differentiable),
         "wp": F.l1_loss(out["waypoints"], batch["waypoints"]),
         "steer": F.l1_loss(out["steer"], batch["steer"]),
         "throttle": F.l1_loss(out["throttle"], batch["throttle"]),

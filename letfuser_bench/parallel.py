@@ -17,6 +17,13 @@ from letfuser_bench.evaluator import RouteJob, RouteOutcome, run_route
 __all__ = ["run_jobs"]
 
 
+def _init_worker(threads: int) -> None:
+    """Share the cores between workers: a torch agent (already imported by the parent) gets
+    cores // workers intra-op threads instead of every core in every worker."""
+    if "torch" in sys.modules:
+        sys.modules["torch"].set_num_threads(threads)
+
+
 def _worker(args: tuple[RouteJob, str]) -> RouteOutcome:
     job, spec = args
     import os
@@ -64,7 +71,12 @@ def run_jobs(jobs: list[RouteJob], agent_cls: type, spec: str, results, workers:
                     break
         else:
             ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context("spawn")
-            with ctx.Pool(processes=workers, maxtasksperchild=4) as pool:
+            import os
+
+            cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+            threads = max(1, cores // workers)
+            with ctx.Pool(processes=workers, maxtasksperchild=4, initializer=_init_worker,
+                          initargs=(threads,)) as pool:
                 for job, outcome in zip(jobs, pool.imap(_worker, [(j, spec) for j in jobs])):
                     if take(outcome, job):
                         stopped = True

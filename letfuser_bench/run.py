@@ -18,7 +18,7 @@ os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 
 __all__ = ["main", "parse_subset", "BadInput"]
 
-DEFAULT_AGENT = "expert"  # becomes "letfuser" once its weights ship
+DEFAULT_AGENT = "letfuser"  # the shipped lite weights (agents/letfuser/weights/MODEL_CARD.md)
 
 
 class BadInput(Exception):
@@ -101,6 +101,47 @@ def main(argv: list[str] | None = None) -> int:
         return 1
 
 
+def _preflight_child(cls: type, config: str, conn) -> None:
+    from agents.base import AgentInputError
+
+    message = ""
+    try:
+        agent = cls(config)
+        try:
+            agent.destroy()
+        except Exception:  # noqa: BLE001 - agent code
+            pass
+    except AgentInputError as e:
+        message = str(e)
+    except Exception:  # noqa: BLE001 - agent code: recorded per route as the leaderboard does
+        pass
+    conn.send(message)
+    conn.close()
+
+
+def _preflight(cls: type, config: str, name: str) -> None:
+    """Build the agent once before anything is written: a bad config or weights file is the
+    user's input (exit 2); any other setup fault is left for the routes to record.
+
+    It runs in a forked child so that this process never starts torch's OpenMP threads,
+    which a later fork of the route workers would inherit in a broken state (a hang).
+    """
+    import multiprocessing as mp
+
+    ctx = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    receiver, sender = ctx.Pipe(duplex=False)
+    child = ctx.Process(target=_preflight_child, args=(cls, config, sender), daemon=True)
+    child.start()
+    sender.close()
+    try:
+        message = receiver.recv() if receiver.poll(300) else ""
+    except EOFError:  # the child died: the routes will record whatever kills the agent
+        message = ""
+    child.join(30)
+    if message:
+        raise BadInput(f"--agent {name}: {message}")
+
+
 def _run(args: argparse.Namespace) -> int:
     from envs.scenarios.base import SCENARIOS
     from letfuser_bench.agent_loader import AgentSpecError, resolve_agent
@@ -133,6 +174,7 @@ def _run(args: argparse.Namespace) -> int:
     except RouteFileError as e:
         raise BadInput(str(e)) from None
     positions = parse_subset(args.routes_subset, len(planned)) if args.routes_subset else list(range(len(planned)))
+    _preflight(resolved.cls, args.agent_config, args.agent)
     set_name = route_file.stem
     agent_name = args.agent if "/" not in args.agent and ":" not in args.agent else resolved.cls.__name__
     results_path = Path(args.results or f"results/{args.scenario}_{set_name}_{agent_name}.json")

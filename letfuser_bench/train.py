@@ -44,12 +44,11 @@ class TrainConfig:
 def task_metrics(out: dict, batch: dict) -> dict[str, float]:
     """Sums over a batch of the paper's Table 3 metrics (divide by the count): Acc_TL, MAE_SP,
     BCE_SEG, MAE_WP, MAE_ST, MAE_TH, MAE_BR."""
-    import torch
-    import torch.nn.functional as F
+    from letfuser_bench.losses import segmentation_bce
 
     n = batch["speed"].shape[0]
-    seg_t = F.one_hot(batch["semantics"].clamp(0, 22), 23).permute(0, 3, 1, 2).float()
-    bce = F.binary_cross_entropy(out["segmentation"].clamp(1e-6, 1 - 1e-6), seg_t, reduction="none").mean(dim=(1, 2, 3))
+    seg = out["segmentation"]
+    bce = segmentation_bce(seg, batch["semantics"])[0] / seg[0].numel()
     return {
         "Acc_TL": float(((out["red_light"] > 0.5).float() == (batch["red_light"] > 0.5).float()).sum()),
         "MAE_SP": float((out["speed"] - batch["speed_label"]).abs().sum()),
@@ -68,8 +67,22 @@ def _forward(model, batch):
 
 def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn", resume: str | None = None,
           batch_size: int = TrainConfig.batch_size, max_frames: int = 0, workers: int = 0, seed: int = 0,
-          quiet: bool = False) -> dict[str, Any]:
-    """Train and return the final log entry."""
+          quiet: bool = False, epoch_frames: int = 0, val_frames: int = 0, lr: float = TrainConfig.lr,
+          speed_dropout: float = 0.0) -> dict[str, Any]:
+    """Train and return the final log entry.
+
+    ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
+    (without replacement), so validation, the plateau scheduler, early stopping and
+    checkpoints come at that interval; the draw of epoch e is seeded by (seed, e), so a
+    resumed run sees the same frames as an uninterrupted one. ``val_frames`` > 0 validates on
+    that many evenly spaced validation frames (the same ones every epoch).
+
+    ``speed_dropout`` > 0 feeds a measured speed of 0 for that share of training samples
+    (the speed label stays true). With the speed as an input, imitation learns that a
+    standing car keeps standing (the "inertia" of Codevilla et al., ICCV 2019); hiding it
+    now and then makes the network tell from the images whether the way is clear.
+    Validation always sees the true speed.
+    """
     import torch
     from torch.utils.data import DataLoader, Subset
     from tqdm import tqdm
@@ -92,17 +105,21 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         val_folders, train_folders = train_folders[-k:], train_folders[:-k] or train_folders
     train_set = LeTFuserDataset(train_folders)
     val_set = LeTFuserDataset(val_folders)
+    if val_frames and len(val_set) > val_frames:
+        val_set = Subset(val_set, np.linspace(0, len(val_set) - 1, val_frames).round().astype(int).tolist())
     if max_frames and len(train_set) > max_frames:
         train_set = Subset(train_set, sorted(rng.choice(len(train_set), max_frames, replace=False).tolist()))
-    gen = torch.Generator().manual_seed(seed)
-    train_loader = DataLoader(train_set, batch_size=batch_size, shuffle=True, num_workers=workers, generator=gen,
-                              drop_last=len(train_set) > batch_size)
+    gen = torch.Generator()
+    per_epoch = min(epoch_frames, len(train_set)) if epoch_frames else len(train_set)
+    sampler = torch.utils.data.RandomSampler(train_set, num_samples=per_epoch, generator=gen)
+    train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,
+                              drop_last=per_epoch > batch_size)
     val_loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, num_workers=workers)
     model = build_model(config)
-    opt = torch.optim.AdamW(model.parameters(), lr=TrainConfig.lr, weight_decay=TrainConfig.weight_decay)
+    opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=TrainConfig.weight_decay)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=TrainConfig.plateau_factor,
                                                        patience=TrainConfig.plateau_patience, min_lr=TrainConfig.min_lr)
-    mtl = TaskWeighting(weighting, model, lr=TrainConfig.lr)
+    mtl = TaskWeighting(weighting, model, lr=lr)
     start_epoch, best, since_best = 0, math.inf, 0
     if resume:
         ckpt = torch.load(resume, map_location="cpu", weights_only=True)
@@ -112,17 +129,23 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         with torch.no_grad():
             mtl.weights.copy_(ckpt["task_weights"])
         start_epoch, best, since_best = int(ckpt["epoch"]) + 1, float(ckpt["best"]), int(ckpt["since_best"])
+        if "rng" in ckpt:  # dropout and drop-path draws continue as if never interrupted
+            torch.set_rng_state(ckpt["rng"])
     log_path = out_dir / "log.jsonl"
     entry: dict[str, Any] = {}
     for epoch in range(start_epoch, epochs):
         t0 = time.perf_counter()
+        gen.manual_seed(seed * 100003 + epoch)
         model.train()
         sums = {t: 0.0 for t in TASKS}
         n_batches = len(train_loader)
         bar = tqdm(train_loader, desc=f"epoch {epoch + 1}/{epochs}", disable=quiet, file=sys.stderr, dynamic_ncols=True)
         for b, batch in enumerate(bar):
+            if speed_dropout > 0.0:
+                hide = torch.rand(batch["speed"].shape[0]) < speed_dropout
+                batch["speed"] = batch["speed"].masked_fill(hide[:, None], 0.0)
             out_ = _forward(model, batch)
-            losses = task_losses(out_, batch)
+            losses = task_losses(out_, batch, twice_differentiable=weighting == "mgn" and b == n_batches - 1)
             total = mtl.total(losses)
             opt.zero_grad()
             total.backward(retain_graph=weighting != "none")
@@ -145,12 +168,13 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         entry = {"epoch": epoch + 1, "train": train_losses, "val": val_losses, "val_total": val_total,
                  "weights": [float(w) for w in mtl.weights.detach()], "lr": opt.param_groups[0]["lr"],
                  "metrics": metrics, "seconds": time.perf_counter() - t0, "best": best,
-                 "train_frames": len(train_set), "val_frames": len(val_set)}
+                 "train_frames": len(train_set), "epoch_frames": per_epoch, "val_frames": len(val_set),
+                 "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                     "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
-                    "since_best": since_best}, out_dir / "last.pt.tmp")
+                    "since_best": since_best, "rng": torch.get_rng_state()}, out_dir / "last.pt.tmp")
         os.replace(out_dir / "last.pt.tmp", out_dir / "last.pt")
         plot_curves(log_path, out_dir / "curves.png")
         if not quiet:
@@ -229,6 +253,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--weighting", default="mgn", help="mgn (as coded), gradnorm (as meant) or none")
     ap.add_argument("--batch-size", default=str(TrainConfig.batch_size))
     ap.add_argument("--max-frames", default="0", help="train on at most this many frames (0 = all)")
+    ap.add_argument("--epoch-frames", default="0",
+                    help="frames per epoch, drawn at random each epoch (0 = one pass over all)")
+    ap.add_argument("--val-frames", default="0", help="validate on this many evenly spaced frames (0 = all)")
+    ap.add_argument("--lr", default=str(TrainConfig.lr), help="AdamW learning rate (paper: 1e-4)")
+    ap.add_argument("--speed-dropout", default="0", help="share of training samples fed speed 0 (paper: 0)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
     ap.add_argument("--threads", default="0", help="torch threads (0 = default)")
     ap.add_argument("--quiet", action="store_true")
@@ -238,10 +267,17 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"--config {args.config!r}: valid configs are lite, paper")
         if args.weighting not in ("mgn", "gradnorm", "none"):
             raise ValueError(f"--weighting {args.weighting!r}: valid are mgn, gradnorm, none")
-        epochs, bs, max_frames, workers, threads = (int(args.epochs), int(args.batch_size), int(args.max_frames),
-                                                    int(args.workers), int(args.threads))
-        if epochs < 1 or bs < 1 or max_frames < 0 or workers < 0 or threads < 0:
-            raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --workers, --threads >= 0")
+        epochs, bs, max_frames, workers, threads, epoch_frames = (
+            int(args.epochs), int(args.batch_size), int(args.max_frames), int(args.workers), int(args.threads),
+            int(args.epoch_frames))
+        val_frames, lr, speed_dropout = int(args.val_frames), float(args.lr), float(args.speed_dropout)
+        if not (0.0 <= speed_dropout < 1.0):
+            raise ValueError(f"--speed-dropout {args.speed_dropout}: give a share in [0, 1)")
+        if epochs < 1 or bs < 1 or min(max_frames, workers, threads, epoch_frames, val_frames) < 0:
+            raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --epoch-frames, --val-frames, "
+                             "--workers, --threads >= 0")
+        if not (0.0 < lr < 1.0):
+            raise ValueError(f"--lr {args.lr}: give a learning rate in (0, 1)")
         if not Path(args.data).is_dir():
             raise ValueError(f"--data {args.data}: no such folder")
         if args.resume and not Path(args.resume).is_file():
@@ -255,7 +291,8 @@ def main(argv: list[str] | None = None) -> int:
         torch.set_num_threads(threads)
     try:
         entry = train(args.config, args.data, args.out, epochs, args.weighting, args.resume, bs, max_frames, workers,
-                      quiet=args.quiet)
+                      quiet=args.quiet, epoch_frames=epoch_frames, val_frames=val_frames, lr=lr,
+                      speed_dropout=speed_dropout)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from agents.base import AutonomousAgent, RoadOption, Track, Transform, VehicleControl
+from agents.base import AgentInputError, AutonomousAgent, RoadOption, Track, Transform, VehicleControl
 
 from .config import named_config
 from .controller import CONTROL_MODES, ControlDecision, ControllerConfig, LeTFuserController
@@ -44,7 +44,7 @@ def get_entry_point() -> str:
     return "LeTFuserAgent"
 
 
-class AgentConfigError(ValueError):
+class AgentConfigError(AgentInputError):
     """The agent's config file is missing, malformed or inconsistent."""
 
     def __init__(self, path: str, problem: str) -> None:
@@ -59,11 +59,14 @@ _KEYS = {
 }
 
 
+DEFAULT_CONFIG = Path(__file__).resolve().parent / "configs" / "lite.json"
+"""The shipped agent: ``lite`` with the weights trained by this project (see weights/MODEL_CARD.md)."""
+
+
 def load_agent_settings(path: str | Path) -> dict[str, Any]:
-    """Read and check the agent config file; returns the settings with defaults filled."""
-    p = Path(path)
-    if not str(path):
-        raise AgentConfigError(str(path), "no config file given (the agent needs one)")
+    """Read and check the agent config file (``""``: :data:`DEFAULT_CONFIG`); returns the
+    settings with defaults filled."""
+    p = Path(path) if str(path) else DEFAULT_CONFIG
     try:
         data = json.loads(p.read_text())
     except FileNotFoundError:
@@ -103,7 +106,7 @@ class LeTFuserAgent(AutonomousAgent):
 
     def setup(self, path_to_conf_file: str) -> None:
         self.track = Track.SENSORS
-        self.config_path = str(path_to_conf_file)
+        self.config_path = str(path_to_conf_file) or str(DEFAULT_CONFIG)
         s = load_agent_settings(path_to_conf_file)
         self.settings = s
         if s["tune_allocator"]:

@@ -18,19 +18,26 @@ import torch
 from safetensors import SafetensorError, safe_open
 from safetensors.torch import save_file
 
+from agents.base import AgentInputError
+
 from .config import IMAGENET_MEAN, IMAGENET_STD, LeTFuserConfig, config_diff, config_from_dict, config_to_dict
 
 FORMAT = "letfuser-weights"
 FORMAT_VERSION = 1
 
 
-class WeightsError(ValueError):
+class WeightsError(AgentInputError):
     """A weights file is missing, unreadable, or made for another model config."""
 
     def __init__(self, path: str | os.PathLike[str], problem: str) -> None:
         self.path = str(path)
         self.problem = problem
-        super().__init__(f"weights file '{self.path}': {problem}")
+        super().__init__(f"weights file '{self.path}': {problem}. {TRAINING_HINT}")
+
+
+TRAINING_HINT = ("To make one: python -m letfuser_bench.collect --out DATA, then python -m letfuser_bench.train "
+                 "--config lite --data DATA --out RUN, and set \"weights\" in the agent config to RUN/best.safetensors "
+                 "(agents/letfuser/weights/MODEL_CARD.md gives the exact commands of the shipped file)")
 
 
 def sidecar_path(path: str | os.PathLike[str]) -> Path:

@@ -222,3 +222,59 @@ def test_record_writes_one_video_per_route(tmp_path: Path) -> None:
     ok, frame = cap.read()
     assert ok and frame.shape[1] >= 1000
     assert cap.get(cv2.CAP_PROP_FRAME_COUNT) > 100
+
+
+def test_default_agent_is_the_shipped_letfuser_and_drives_a_smoke_route(tmp_path: Path) -> None:
+    out = tmp_path / "default.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0", "--results", str(out))
+    assert res.returncode == 0, res.stderr
+    data = json.loads(out.read_text())
+    assert data["entry_status"] in ("Finished", "Finished with agent errors")  # a timeout counts as the latter
+    assert data["_letfuser_bench"]["identity"]["agent"] == "agents.letfuser:LeTFuserAgent"
+    rec = data["_checkpoint"]["records"][0]
+    assert rec["status"] not in ("Failed - Agent couldn't be set up", "Failed - Agent crashed",
+                                 "Failed - Simulation crashed"), rec
+    assert rec["scores"]["score_route"] > 0.0, "the trained agent moves along the route"
+
+
+@pytest.mark.parametrize("content, needle", [(None, "not found"), (b"\x00not a safetensors file", "weights file")])
+def test_missing_or_corrupt_weights_exit_2_naming_the_file_and_how_to_train(
+        content: bytes | None, needle: str, tmp_path: Path) -> None:
+    weights = tmp_path / "w.safetensors"
+    if content is not None:
+        weights.write_bytes(content)
+    config = tmp_path / "agent.json"
+    config.write_text(json.dumps({"model": "lite", "weights": str(weights)}))
+    out = tmp_path / "x.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--agent", "letfuser", "--agent-config", str(config),
+               "--results", str(out), timeout=120)
+    assert res.returncode == 2
+    lines = [l for l in res.stderr.strip().splitlines() if l.strip()]
+    assert len(lines) == 1 and str(weights) in lines[0] and needle in lines[0], res.stderr
+    assert "python -m letfuser_bench.train" in lines[0]
+    assert not out.exists()
+
+
+def test_torch_agent_with_threads_in_two_workers_does_not_hang(tmp_path: Path) -> None:
+    """The up-front agent check must not leave torch's OpenMP pool in the parent: forked
+    workers that then run multi-threaded torch work would hang forever."""
+    plugin = tmp_path / "torch_agent.py"
+    plugin.write_text(textwrap.dedent('''
+        import torch
+        from agents.base import AutonomousAgent, VehicleControl
+
+        class TorchAgent(AutonomousAgent):
+            def setup(self, path_to_conf_file):
+                torch.set_num_threads(2)
+                a = torch.randn(600, 600)
+                self.norm = float((a @ a).norm())  # a parallel op, in the parent's check too
+
+            def run_step(self, input_data, timestamp):
+                return VehicleControl(throttle=0.5 if timestamp < 4.0 else 0.0, brake=0.0 if timestamp < 4.0 else 1.0)
+    '''))
+    out = tmp_path / "t.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0-1", "--agent", f"{plugin}:TorchAgent",
+               "--workers", "2", "--results", str(out), timeout=240)
+    assert res.returncode == 0, res.stderr
+    statuses = [r["status"] for r in json.loads(out.read_text())["_checkpoint"]["records"]]
+    assert len(statuses) == 2 and "Failed - Agent couldn't be set up" not in statuses

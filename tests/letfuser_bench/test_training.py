@@ -135,3 +135,63 @@ def test_train_cli_checkpoints_and_resumes(tiny_set: Path, tmp_path: Path) -> No
     assert [r["epoch"] for r in log] == [1, 2]
     assert set(log[-1]["metrics"]) == {"Acc_TL", "MAE_SP", "BCE_SEG", "MAE_WP", "MAE_ST", "MAE_TH", "MAE_BR"}
     assert main(["--config", "huge", "--data", str(tiny_set)]) == 2
+
+
+@pytest.mark.parametrize("twice", [False, True])
+def test_segmentation_loss_equals_bce_plus_dice_on_the_one_hot_map(twice: bool) -> None:
+    """The fast loss (no one-hot map, hand-written backward) has the paper's value and gradient."""
+    import torch.nn.functional as F
+
+    from letfuser_bench.losses import dice_loss, segmentation_loss
+
+    torch.manual_seed(0)
+    p = torch.rand(2, 23, 6, 10, dtype=torch.float64)
+    p[0, 0, 0, 0], p[1, 2, 3, 4], p[0, 3, 3, 3] = 0.0, 1.0, 1e-8  # outside the clamp: no gradient
+    labels = torch.randint(0, 23, (2, 6, 10))
+    ref_p = p.clone().requires_grad_()
+    clamped = ref_p.clamp(1e-6, 1 - 1e-6)
+    onehot = F.one_hot(labels, 23).permute(0, 3, 1, 2).double()
+    ref = F.binary_cross_entropy(clamped, onehot) + dice_loss(clamped, onehot)
+    (3.7 * ref).backward()
+    ours_p = p.clone().requires_grad_()
+    ours = segmentation_loss(ours_p, labels, twice_differentiable=twice)
+    (3.7 * ours).backward()  # a task weight: the incoming gradient must scale the result
+    assert float(ours.detach()) == pytest.approx(float(ref.detach()), rel=1e-12)
+    assert torch.allclose(ours_p.grad, ref_p.grad, rtol=1e-10, atol=1e-14)
+    assert ours_p.grad[0, 0, 0, 0] == 0.0 and ours_p.grad[1, 2, 3, 4] == 0.0
+
+
+def test_routes_the_expert_did_not_complete_are_left_out(tiny_set: Path, tmp_path: Path) -> None:
+    import shutil
+
+    src = next(d for d in sorted(tiny_set.iterdir()) if d.name.startswith("town02"))
+    blocked = tmp_path / "town03_1WN_route9"
+    shutil.copytree(src, blocked)
+    done = json.loads((blocked / "done").read_text())
+    (blocked / "done").write_text(json.dumps(done | {"status": "Agent got blocked"}))
+    assert route_folders(tmp_path) == []
+    assert route_folders(tmp_path, completed_only=False) == [blocked]
+
+
+def test_resumed_training_equals_an_uninterrupted_run(tiny_set: Path, tmp_path: Path) -> None:
+    """Epochs of random draws (--epoch-frames), a validation subset, and resume bit for bit."""
+    from agents.letfuser import build_model, load_weights
+    from letfuser_bench.train import main
+
+    common = ["--config", "lite", "--data", str(tiny_set), "--batch-size", "2", "--epoch-frames", "4",
+              "--val-frames", "3", "--lr", "3e-4", "--quiet"]
+    assert main(common + ["--epochs", "2", "--out", str(tmp_path / "straight")]) == 0
+    assert main(common + ["--epochs", "1", "--out", str(tmp_path / "resumed")]) == 0
+    assert main(common + ["--epochs", "2", "--out", str(tmp_path / "resumed"),
+                          "--resume", str(tmp_path / "resumed" / "last.pt")]) == 0
+    logs = {k: [json.loads(l) for l in (tmp_path / k / "log.jsonl").read_text().splitlines()]
+            for k in ("straight", "resumed")}
+    assert [r["val_total"] for r in logs["straight"]] == [r["val_total"] for r in logs["resumed"]]
+    assert logs["straight"][-1]["epoch_frames"] == 4 and logs["straight"][-1]["val_frames"] == 3
+    a, b = build_model("lite"), build_model("lite")
+    load_weights(a, tmp_path / "straight" / "best.safetensors")
+    load_weights(b, tmp_path / "resumed" / "best.safetensors")
+    for (name, x), (_, y) in zip(a.state_dict().items(), b.state_dict().items()):
+        assert torch.equal(x, y), name
+    assert main(common + ["--epochs", "1", "--lr", "7", "--out", str(tmp_path / "bad")]) == 2
+    assert not (tmp_path / "bad").exists()

@@ -182,9 +182,22 @@ def test_shipped_configs() -> None:
     root = Path(__file__).resolve().parents[3] / "agents" / "letfuser" / "configs"
     a = LeTFuserAgent(str(root / "lite_random.json"))
     assert a.model.config.name == "lite" and a.controller.mode == "one_of"
-    for name in ("lite.json", "paper.json"):  # no trained weights are shipped yet
-        with pytest.raises(WeightsError, match="not found"):
-            LeTFuserAgent(str(root / name))
+    with pytest.raises(WeightsError, match="not found.*python -m letfuser_bench.train"):
+        LeTFuserAgent(str(root / "paper.json"))  # no paper weights ship (CPU-only project)
+
+
+def test_default_config_loads_the_shipped_lite_weights() -> None:
+    """No config file: the shipped agent, its weights trained by this project (MODEL_CARD.md)."""
+    from agents.letfuser.agent import DEFAULT_CONFIG
+
+    a = LeTFuserAgent("")
+    assert a.config_path == str(DEFAULT_CONFIG)
+    assert a.model.config.name == "lite"
+    shipped = Path(a.settings["weights"])
+    assert shipped.is_file() and shipped.stat().st_size < 20e6
+    assert (shipped.parent / "MODEL_CARD.md").is_file()
+    meta = json.loads(shipped.with_suffix(".json").read_text())
+    assert "Acc_TL" in json.dumps(meta) and "epoch" in json.dumps(meta), "the sidecar records its training"
 
 
 def test_depth_decoding_without_image_shape() -> None:
