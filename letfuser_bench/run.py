@@ -174,13 +174,13 @@ def _run(args: argparse.Namespace) -> int:
     except RouteFileError as e:
         raise BadInput(str(e)) from None
     positions = parse_subset(args.routes_subset, len(planned)) if args.routes_subset else list(range(len(planned)))
-    _preflight(resolved.cls, args.agent_config, args.agent)
     set_name = route_file.stem
     agent_name = args.agent if "/" not in args.agent and ":" not in args.agent else resolved.cls.__name__
     results_path = Path(args.results or f"results/{args.scenario}_{set_name}_{agent_name}.json")
     if results_path.exists() and not args.resume and not args.overwrite:
         raise BadInput(f"--results {results_path}: the file exists; pass --resume to continue it, "
                        f"--overwrite to replace it, or another --results path")
+    _preflight(resolved.cls, args.agent_config, args.agent)  # after the cheap checks: it builds the agent
     try:
         results_path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as e:
