@@ -6,7 +6,7 @@ The privileged expert drives every route of the chosen route sets; every 10th
 tick (2 Hz) the LeTFuser rig is rendered and saved in the TransFuser 2022
 layout, one folder per route::
 
-    <out>/<town>_<scenario>_route<id>/
+    <out>/<town>_<scenario>_route<id>[_s<seed>][_noise<percent>]/
         rgb/%04d.png          160×768 RGB strip (left | front | right)
         depth/%04d.png        160×768 depth strip, CARLA's 24-bit encoding in R, G, B
         semantics/%04d.png    160×768 CARLA tags (0..22)
@@ -21,8 +21,18 @@ right [m]), ``steer, throttle, brake``, ``junction``, ``vehicle_hazard``,
 ``light_hazard``, ``walker_hazard``, ``stop_sign_hazard``, ``light_state``
 (of the light governing the ego's lane: 0 green, 1 yellow, 2 red, 3 none),
 ``red_light`` (1 when that light is red or yellow and within 15 m), ``angle``
-(the expert's steering angle input, normalised). Lighting, traffic density
-and seeds vary per route.
+(the expert's steering angle input, normalised), ``route_offset`` (signed
+lateral distance of the ego from the route, right positive [m]). Lighting,
+traffic density and seeds vary per route.
+
+With ``--noise SHARE`` (e.g. 0.2) the executed steering is perturbed in short
+seeded bursts covering about that share of the drive (:mod:`letfuser_bench.noise`);
+the recorded ``steer``/``throttle``/``brake`` stay the expert's own, ``steer_noise``
+is the offset applied at the frame (``steer_executed`` what the car got), and
+``perturbed`` marks frames whose label horizon a burst overlaps (the loader skips
+them; at 0.2 that is about 45 % of a noisy route's frames). Such routes go to folders
+suffixed ``_noise<percent>``, and a non-zero ``--seed`` adds ``_s<seed>``, so
+they sit beside the clean recordings.
 """
 from __future__ import annotations
 
@@ -39,7 +49,7 @@ os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 
 import numpy as np
 
-__all__ = ["CollectJob", "collect_route", "main", "SAVE_EVERY"]
+__all__ = ["CollectJob", "collect_route", "lateral_offset", "main", "route_directions", "SAVE_EVERY"]
 
 SAVE_EVERY = 10  #: ticks between saved frames (20 Hz → 2 Hz)
 DENSITIES = ("light", "normal", "busy")
@@ -54,10 +64,15 @@ class CollectJob:
     scenario: str
     out: str
     seed: int
+    noise: float = 0.0  #: share of ticks under a steering burst (0: clean expert)
+
+
+LABEL_FRAMES = 3  #: saved frames of look-ahead in the waypoint labels
 
 
 def _folder(job: CollectJob, town: str, route_id: str) -> Path:
-    return Path(job.out) / f"{town}_{job.scenario}_route{route_id}"
+    suffix = (f"_s{job.seed}" if job.seed else "") + (f"_noise{round(job.noise * 100)}" if job.noise else "")
+    return Path(job.out) / f"{town}_{job.scenario}_route{route_id}{suffix}"
 
 
 def collect_route(job: CollectJob) -> tuple[str, int, str]:
@@ -71,7 +86,9 @@ def collect_route(job: CollectJob) -> tuple[str, int, str]:
     from envs.world.signals import LightState
     from letfuser_bench.evaluator import global_plans, route_seed
     from letfuser_bench.routes import parse_route_file, plan
+    from letfuser_bench.noise import NoiseSchedule
     from letfuser_bench.scoring.criteria import RouteMonitor
+    from envs.simulation import DT
 
     defs = parse_route_file(job.route_file)
     pr = plan(defs[job.route_index], job.route_file)
@@ -90,6 +107,9 @@ def collect_route(job: CollectJob) -> tuple[str, int, str]:
     agent.set_global_plan(gps, world_plan)
     agent.set_privileged(env.world, env.route)
     monitor = RouteMonitor(env.world, env.route)
+    noise = NoiseSchedule(job.noise, seed, int(monitor.timeout_s / DT) + 1, DT)
+    route_xy = np.asarray(env.route.points)[:, :2]
+    route_fwd = route_directions(route_xy)
     for sub in ("rgb", "depth", "semantics", "measurements"):
         (folder / sub).mkdir(parents=True, exist_ok=True)
     from envs.world.routing import downsample_indices
@@ -116,6 +136,7 @@ def collect_route(job: CollectJob) -> tuple[str, int, str]:
             state = int(lights.lane_state[lane]) if lane >= 0 else int(LightState.OFF)
             to_line = float(L.length[lane] - w.ego_s) if lane >= 0 else math.inf
             info = agent.last_info
+            offset = lateral_offset(route_xy, route_fwd, s.position)
             records.append({
                 "x": s.x, "y": s.y, "theta": s.yaw, "speed": s.speed, "target_speed": info["target_speed"],
                 "x_command": tx, "y_command": ty, "command": cmd,
@@ -125,18 +146,39 @@ def collect_route(job: CollectJob) -> tuple[str, int, str]:
                 "stop_sign_hazard": bool(info["stop_sign_hazard"]), "light_state": state,
                 "red_light": int(state in (LightState.RED, LightState.YELLOW) and to_line < 15.0),
                 "angle": float(info["angle"]), "town": pr.town, "scenario": job.scenario,
+                "route_offset": offset, "steer_noise": noise.offset(tick),
+                "steer_executed": min(1.0, max(-1.0, control.steer + noise.offset(tick))),
+                # the labels need ticks tick..tick+29; tick+30 is included too, conservatively
+                "perturbed": noise.overlaps(tick, tick + LABEL_FRAMES * SAVE_EVERY),
             })
             frame += 1
-        env.step(np.array([control.steer, control.throttle, control.brake]))
+        steer = min(1.0, max(-1.0, control.steer + noise.offset(tick)))
+        env.step(np.array([steer, control.throttle, control.brake]))
         monitor.update(env.last_collisions, w.time)
         tick += 1
-    _add_waypoints(records)
+    _add_waypoints(records, LABEL_FRAMES)
     for k, rec in enumerate(records):
         (folder / "measurements" / f"{k:04d}.json").write_text(json.dumps(rec))
     status = "completed" if monitor.completed else str(monitor.failure.value if monitor.failure else "ended")
     (folder / "done").write_text(json.dumps({"frames": len(records), "status": status, "route": pr.id,
-                                             "town": pr.town, "scenario": job.scenario}))
+                                             "town": pr.town, "scenario": job.scenario, "seed": job.seed,
+                                             "noise": job.noise,
+                                             "perturbed_frames": sum(r["perturbed"] for r in records)}))
     return str(folder), len(records), status
+
+
+def route_directions(points: np.ndarray) -> np.ndarray:
+    """Unit forward vectors (N, 2) of a dense route's points (N, 2) [m]."""
+    fwd = np.gradient(points, axis=0)
+    return fwd / np.maximum(np.linalg.norm(fwd, axis=1, keepdims=True), 1e-9)
+
+
+def lateral_offset(points: np.ndarray, forward: np.ndarray, position: np.ndarray) -> float:
+    """Signed distance [m] of ``position`` from the nearest route point, across the route:
+    positive to the right of the driving direction (CARLA frame: x east, y south)."""
+    near = int(np.argmin(np.sum((points - position) ** 2, axis=1)))
+    rel = position - points[near]
+    return float(forward[near, 0] * rel[1] - forward[near, 1] * rel[0])
 
 
 def _next_plan_point(plan_pts: list[tuple[float, float, int]], plan_idx: list[int], ego_index: int,
@@ -188,6 +230,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", default="1")
     ap.add_argument("--seed", default="0")
     ap.add_argument("--max-routes", default="0", help="at most this many routes per set and scenario (0 = all)")
+    ap.add_argument("--noise", default="0", help="share of the drive under seeded steering bursts, 0 <= x < 1 "
+                    "(recovery data; e.g. 0.2); 0 = the clean expert")
     args = ap.parse_args(argv)
     try:
         scenarios = [s for s in args.scenario.split(",") if s]
@@ -197,13 +241,19 @@ def main(argv: list[str] | None = None) -> int:
         workers, seed, max_routes = int(args.workers), int(args.seed), int(args.max_routes)
         if workers < 1 or seed < 0 or max_routes < 0:
             raise ValueError("--workers must be >= 1, --seed and --max-routes >= 0")
+        try:
+            noise = float(args.noise)
+        except ValueError:
+            noise = math.nan
+        if not 0.0 <= noise < 1.0 or abs(noise * 100 - round(noise * 100)) > 1e-9:
+            raise ValueError(f"--noise must be a share in [0, 1) in whole percent, e.g. 0.2; got {args.noise}")
         files = _route_files(args.towns, args.routes)
         jobs = []
         for f in files:
             n = len(parse_route_file(f))
             for scen in scenarios:
                 for i in range(n if max_routes == 0 else min(n, max_routes)):
-                    jobs.append(CollectJob(str(f), i, scen, args.out, seed))
+                    jobs.append(CollectJob(str(f), i, scen, args.out, seed, noise))
     except (ValueError, RouteFileError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

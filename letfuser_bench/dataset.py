@@ -58,7 +58,8 @@ def route_folders(root: str | Path, towns: set[str] | None = None, exclude: set[
 
 
 class LeTFuserDataset(Dataset):
-    """Frames of the given route folders.
+    """Frames of the given route folders, less those marked ``perturbed`` (recorded
+    with ``collect --noise``: a steering burst overlaps their labels).
 
     Args:
         folders: route folders (see :func:`route_folders`).
@@ -72,7 +73,8 @@ class LeTFuserDataset(Dataset):
             files = sorted((d / "measurements").glob("*.json"))
             meas = [json.loads(f.read_text()) for f in files]
             for k in range(len(meas) - horizon):
-                self.items.append((d, k, meas))
+                if not meas[k].get("perturbed", False):  # a noise burst overlaps its labels
+                    self.items.append((d, k, meas))
         if not self.items:
             raise ValueError("no usable frames: the data folders hold no finished routes with at least "
                              f"{horizon + 1} frames; record some with python -m letfuser_bench.collect")

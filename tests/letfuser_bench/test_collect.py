@@ -7,16 +7,30 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+import pytest
 
 from envs.sensors import decode_depth
-from letfuser_bench.collect import CollectJob, collect_route, main
+from letfuser_bench.collect import CollectJob, _folder, collect_route, lateral_offset, main, route_directions
+from letfuser_bench.evaluator import route_seed
+from letfuser_bench.dataset import LeTFuserDataset
+from letfuser_bench.noise import NoiseSchedule
 from routes import ROUTES_DIR
 
 
-def test_collect_one_route_in_the_transfuser_layout(tmp_path: Path) -> None:
-    job = CollectJob(str(ROUTES_DIR / "smoke.xml"), 2, "1WN", str(tmp_path), 0)
+@pytest.fixture(scope="module")
+def clean_route(tmp_path_factory) -> tuple[CollectJob, Path, int, str]:
+    """The expert's clean recording of smoke route 2 in 1WN."""
+    job = CollectJob(str(ROUTES_DIR / "smoke.xml"), 2, "1WN", str(tmp_path_factory.mktemp("clean")), 0)
     folder, n, status = collect_route(job)
-    folder = Path(folder)
+    return job, Path(folder), n, status
+
+
+def _measurements(folder: Path) -> list[dict]:
+    return [json.loads(f.read_text()) for f in sorted((folder / "measurements").glob("*.json"))]
+
+
+def test_collect_one_route_in_the_transfuser_layout(clean_route) -> None:
+    job, folder, n, status = clean_route
     assert status == "completed" and n > 20
     for sub in ("rgb", "depth", "semantics", "measurements"):
         assert len(list((folder / sub).iterdir())) == n
@@ -46,3 +60,72 @@ def test_collect_cli_rejects_bad_input(tmp_path: Path, capsys) -> None:
     assert main(["--towns", "atlantis", "--out", str(tmp_path)]) == 2
     assert "atlantis" in capsys.readouterr().err
     assert main(["--scenario", "1WX", "--out", str(tmp_path)]) == 2
+
+
+def test_noise_schedule_covers_its_share_and_is_seeded() -> None:
+    ticks = 20 * 3600
+    sched = NoiseSchedule(0.2, seed=7, max_ticks=ticks)
+    active = np.array([sched.offset(t) != 0.0 for t in range(ticks)])
+    assert 0.15 < active.mean() < 0.25
+    assert not active[:60].any(), "no burst during the start-up standstill"
+    peaks = np.abs([b.peak for b in sched.bursts])
+    assert peaks.min() >= 0.25 and peaks.max() <= 0.6
+    assert {np.sign(b.peak) for b in sched.bursts} == {-1.0, 1.0}
+    for t in range(4000):  # overlaps() agrees with offset() on every window
+        assert sched.overlaps(t, t + 30) == any(sched.offset(u) != 0.0 for u in range(t, t + 31))
+    assert NoiseSchedule(0.2, seed=7, max_ticks=ticks).bursts == sched.bursts
+    assert NoiseSchedule(0.2, seed=8, max_ticks=ticks).bursts != sched.bursts
+    assert NoiseSchedule(0.0, seed=7, max_ticks=ticks).bursts == []
+    with pytest.raises(ValueError, match="noise share"):
+        NoiseSchedule(1.0, seed=7, max_ticks=ticks)
+
+
+def test_noisy_collection_records_recovery_and_the_loader_skips_perturbed_frames(clean_route, tmp_path: Path) -> None:
+    clean_job, clean_folder, _, _ = clean_route
+    job = CollectJob(clean_job.route_file, clean_job.route_index, "1WN", str(tmp_path), 0, noise=0.2)
+    folder, n, status = collect_route(job)
+    folder = Path(folder)
+    assert status == "completed" and folder.name == "town05_1WN_route" + clean_folder.name.split("route")[1] + "_noise20"
+    m = _measurements(folder)
+    clean = _measurements(clean_folder)
+    assert all(abs(r["steer_noise"]) <= 0.6 for r in m) and any(r["steer_noise"] != 0.0 for r in m)
+    assert all(r["steer_noise"] == 0.0 and not r["perturbed"] for r in clean)
+    # the bursts push the car off the route centre; the expert's own controls are what is recorded
+    worst = max(abs(r["route_offset"]) for r in m)
+    assert worst > max(abs(r["route_offset"]) for r in clean) + 0.2
+    # the car got the expert's steer plus the burst; the label is the expert's own steer
+    assert all(r["steer_executed"] == min(1.0, max(-1.0, r["steer"] + r["steer_noise"])) for r in m)
+    assert any(r["steer_executed"] != r["steer"] for r in m if r["steer_noise"] != 0.0)
+    # a frame is flagged exactly when a burst touches the ticks its waypoint labels depend on
+    sched = NoiseSchedule(0.2, route_seed(0, clean_job.route_index, 0), max_ticks=10**6)
+    assert [r["perturbed"] for r in m] == [sched.overlaps(10 * k, 10 * k + 30) for k in range(n)]
+    flagged = [k for k, r in enumerate(m) if r["perturbed"]]
+    assert 0 < len(flagged) < n
+    ds = LeTFuserDataset([folder])
+    assert sorted(k for _, k, _ in ds.items) == [k for k in range(n - 3) if not m[k]["perturbed"]]
+    done = json.loads((folder / "done").read_text())
+    assert done["noise"] == 0.2 and done["perturbed_frames"] == len(flagged)
+
+
+def test_collect_cli_rejects_a_bad_noise_share(tmp_path: Path, capsys) -> None:
+    out = tmp_path / "never"
+    for bad in ("1.5", "-0.1", "abc", "nan", "0.125"):
+        assert main(["--noise", bad, "--routes", "smoke", "--max-routes", "1", "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert "--noise" in err and "[0, 1)" in err and bad in err and not out.exists()
+
+
+def test_lateral_offset_is_positive_right_of_the_driving_direction() -> None:
+    east = np.stack([np.arange(0.0, 20.0), np.zeros(20)], axis=1)  # driving east (+x)
+    fwd = route_directions(east)
+    assert lateral_offset(east, fwd, np.array([5.0, 1.5])) == pytest.approx(1.5)  # south = right (y south)
+    assert lateral_offset(east, fwd, np.array([5.0, -0.7])) == pytest.approx(-0.7)
+    north = east[:, ::-1] * np.array([1.0, -1.0])  # driving north (-y): right is east
+    assert lateral_offset(north, route_directions(north), np.array([2.0, -5.0])) == pytest.approx(2.0)
+
+
+def test_noisy_and_reseeded_recordings_get_folders_of_their_own() -> None:
+    base = dict(route_file="x.xml", route_index=0, scenario="1WN", out="/d")
+    assert _folder(CollectJob(**base, seed=0), "town01", "3").name == "town01_1WN_route3"
+    assert _folder(CollectJob(**base, seed=1), "town01", "3").name == "town01_1WN_route3_s1"
+    assert _folder(CollectJob(**base, seed=1, noise=0.2), "town01", "3").name == "town01_1WN_route3_s1_noise20"
