@@ -217,6 +217,14 @@ def _route_files(towns: str, routes: str | None) -> list[Path]:
     return files
 
 
+def _integer(flag: str, value: str) -> int:
+    """``value`` as an int, or a ValueError that names ``flag``."""
+    try:
+        return int(value)
+    except ValueError:
+        raise ValueError(f"{flag} must be an integer, got {value!r}") from None
+
+
 def main(argv: list[str] | None = None) -> int:
     from tqdm import tqdm
 
@@ -238,7 +246,8 @@ def main(argv: list[str] | None = None) -> int:
         for s in scenarios:
             if s not in ("1WN", "1WA"):
                 raise ValueError(f"--scenario: unknown scenario {s!r}; valid: 1WN, 1WA")
-        workers, seed, max_routes = int(args.workers), int(args.seed), int(args.max_routes)
+        workers, seed, max_routes = (_integer(flag, value) for flag, value in (
+            ("--workers", args.workers), ("--seed", args.seed), ("--max-routes", args.max_routes)))
         if workers < 1 or seed < 0 or max_routes < 0:
             raise ValueError("--workers must be >= 1, --seed and --max-routes >= 0")
         try:

@@ -113,6 +113,10 @@ def test_collect_cli_rejects_a_bad_noise_share(tmp_path: Path, capsys) -> None:
         assert main(["--noise", bad, "--routes", "smoke", "--max-routes", "1", "--out", str(out)]) == 2
         err = capsys.readouterr().err
         assert "--noise" in err and "[0, 1)" in err and bad in err and not out.exists()
+    for flag in ("--workers", "--seed", "--max-routes"):
+        assert main([flag, "two", "--routes", "smoke", "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert flag in err and "'two'" in err and len(err.strip().splitlines()) == 1 and not out.exists()
 
 
 def test_lateral_offset_is_positive_right_of_the_driving_direction() -> None:
