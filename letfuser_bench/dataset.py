@@ -77,7 +77,7 @@ class LeTFuserDataset(Dataset):
                     self.items.append((d, k, meas))
         if not self.items:
             raise ValueError("no usable frames: the data folders hold no finished routes with at least "
-                             f"{horizon + 1} frames; record some with python -m letfuser_bench.collect")
+                             f"{horizon + 1} frames outside noise bursts; record some with python -m letfuser_bench.collect")
 
     def __len__(self) -> int:
         return len(self.items)
