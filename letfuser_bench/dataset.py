@@ -11,6 +11,11 @@ Each item (one saved frame with its three successors in the same route):
   frames (0.5 s apart) in the same frame as the target point [m]; ``steer``,
   ``throttle``, ``brake`` (expert controls), ``red_light`` (0/1), ``stop_sign`` (0),
   ``speed_label`` [m/s].
+
+:meth:`LeTFuserDataset.frame_kinds` sorts the frames into moving, waiting (standing,
+and the expert stays put over the label horizon) and starting (standing, and the
+expert moves off within it), so training can re-weight them (``train --wait-weight``,
+``--start-weight``).
 """
 from __future__ import annotations
 
@@ -25,7 +30,14 @@ from torch.utils.data import Dataset
 
 from envs.sensors import decode_depth
 
-__all__ = ["LeTFuserDataset", "route_folders", "to_code_frame"]
+__all__ = ["FRAME_KINDS", "LeTFuserDataset", "route_folders", "to_code_frame", "STILL_SPEED", "START_DISTANCE"]
+
+STILL_SPEED = 0.1
+"""A frame counts as standing below this speed [m/s] (the leaderboard's blocked threshold)."""
+START_DISTANCE = 0.5
+"""A standing frame counts as starting when the expert is this far [m] from it at the last label frame."""
+FRAME_KINDS = ("moving", "waiting", "starting")
+"""Names of the codes :meth:`LeTFuserDataset.frame_kinds` returns (0, 1, 2)."""
 
 
 def to_code_frame(dx: float, dy: float, theta: float) -> tuple[float, float]:
@@ -81,6 +93,23 @@ class LeTFuserDataset(Dataset):
 
     def __len__(self) -> int:
         return len(self.items)
+
+    def frame_kinds(self) -> np.ndarray:
+        """Per item, 0 moving, 1 waiting, 2 starting (see :data:`FRAME_KINDS`), from the
+        measurements alone (no image is read).
+
+        Standing means a speed below :data:`STILL_SPEED`; a standing frame is starting when
+        the ego position ``horizon`` saved frames later lies :data:`START_DISTANCE` or more
+        away, i.e. when its waypoint labels show the expert moving off.
+        """
+        kinds = np.zeros(len(self.items), dtype=np.int64)
+        for i, (_, k, meas) in enumerate(self.items):
+            m = meas[k]
+            if m["speed"] >= STILL_SPEED:
+                continue
+            last = meas[k + self.horizon]
+            kinds[i] = 2 if math.hypot(last["x"] - m["x"], last["y"] - m["y"]) >= START_DISTANCE else 1
+        return kinds
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         d, k, meas = self.items[i]

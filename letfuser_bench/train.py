@@ -1,7 +1,8 @@
 """Train LeTFuser on a recorded set: ``python -m letfuser_bench.train``.
 
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
-        [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N]
+        [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
+        [--speed-dropout P] [--wait-weight W] [--start-weight S]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -26,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["main", "train", "task_metrics", "TrainConfig"]
+__all__ = ["main", "train", "task_metrics", "TrainConfig", "kind_sampling_weights", "epoch_sampler"]
 
 
 class TrainConfig:
@@ -65,10 +66,37 @@ def _forward(model, batch):
     return model(batch["rgb"], batch["depth"], batch["target_point"], batch["speed"], batch["command"])
 
 
+def kind_sampling_weights(kinds: np.ndarray, wait_weight: float, start_weight: float) -> np.ndarray:
+    """Per-frame draw weights: 1 for moving frames, ``wait_weight`` for waiting and
+    ``start_weight`` for starting ones (codes of :meth:`LeTFuserDataset.frame_kinds`)."""
+    return np.array([1.0, wait_weight, start_weight])[np.asarray(kinds, dtype=np.int64)]
+
+
+def epoch_sampler(kinds: np.ndarray, per_epoch: int, wait_weight: float, start_weight: float,
+                  generator: Any) -> Any:
+    """The draw of one epoch's training frames: uniform without replacement when both
+    weights are 1 (as recorded), else weighted by frame kind with replacement."""
+    import torch
+
+    if wait_weight == 1.0 and start_weight == 1.0:
+        return torch.utils.data.RandomSampler(range(len(kinds)), num_samples=per_epoch, generator=generator)
+    weights = torch.from_numpy(kind_sampling_weights(kinds, wait_weight, start_weight))
+    return torch.utils.data.WeightedRandomSampler(weights, num_samples=per_epoch, replacement=True,
+                                                  generator=generator)
+
+
+def _kind_shares(kinds: np.ndarray, weights: np.ndarray) -> dict[str, float]:
+    """The expected share of each frame kind in an epoch's draw."""
+    from letfuser_bench.dataset import FRAME_KINDS
+
+    total = float(weights.sum())
+    return {name: round(float(weights[kinds == code].sum()) / total, 4) for code, name in enumerate(FRAME_KINDS)}
+
+
 def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn", resume: str | None = None,
           batch_size: int = TrainConfig.batch_size, max_frames: int = 0, workers: int = 0, seed: int = 0,
           quiet: bool = False, epoch_frames: int = 0, val_frames: int = 0, lr: float = TrainConfig.lr,
-          speed_dropout: float = 0.0) -> dict[str, Any]:
+          speed_dropout: float = 0.0, wait_weight: float = 1.0, start_weight: float = 1.0) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -82,6 +110,14 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     standing car keeps standing (the "inertia" of Codevilla et al., ICCV 2019); hiding it
     now and then makes the network tell from the images whether the way is clear.
     Validation always sees the true speed.
+
+    ``wait_weight`` and ``start_weight`` (both 1 in the paper) re-weight the draw of
+    training frames by kind (:meth:`LeTFuserDataset.frame_kinds`): in the expert's data about
+    30 % of the frames stand still, and only one in twelve of those is the moment the
+    expert moves off, so a network that copies "standing → stay" is almost always right in
+    the loss and stuck for good on the road. With either weight ≠ 1 an epoch is a weighted
+    draw with replacement (of ``epoch_frames`` frames, or as many as the set holds), seeded
+    as above; the log records the expected share of each kind.
     """
     import torch
     from torch.utils.data import DataLoader, Subset
@@ -111,7 +147,12 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         train_set = Subset(train_set, sorted(rng.choice(len(train_set), max_frames, replace=False).tolist()))
     gen = torch.Generator()
     per_epoch = min(epoch_frames, len(train_set)) if epoch_frames else len(train_set)
-    sampler = torch.utils.data.RandomSampler(train_set, num_samples=per_epoch, generator=gen)
+    base = train_set.dataset if isinstance(train_set, Subset) else train_set
+    kinds = base.frame_kinds()
+    if isinstance(train_set, Subset):
+        kinds = kinds[np.asarray(train_set.indices)]
+    sampler = epoch_sampler(kinds, per_epoch, wait_weight, start_weight, gen)
+    kind_shares = _kind_shares(kinds, kind_sampling_weights(kinds, wait_weight, start_weight))
     train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,
                               drop_last=per_epoch > batch_size)
     val_loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, num_workers=workers)
@@ -169,7 +210,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "weights": [float(w) for w in mtl.weights.detach()], "lr": opt.param_groups[0]["lr"],
                  "metrics": metrics, "seconds": time.perf_counter() - t0, "best": best,
                  "train_frames": len(train_set), "epoch_frames": per_epoch, "val_frames": len(val_set),
-                 "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting}
+                 "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
+                 "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
@@ -258,6 +300,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--val-frames", default="0", help="validate on this many evenly spaced frames (0 = all)")
     ap.add_argument("--lr", default=str(TrainConfig.lr), help="AdamW learning rate (paper: 1e-4)")
     ap.add_argument("--speed-dropout", default="0", help="share of training samples fed speed 0 (paper: 0)")
+    ap.add_argument("--wait-weight", default="1",
+                    help="draw weight of standing frames where the expert stays put (paper: 1)")
+    ap.add_argument("--start-weight", default="1",
+                    help="draw weight of standing frames where the expert moves off (paper: 1)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
     ap.add_argument("--threads", default="0", help="torch threads (0 = default)")
     ap.add_argument("--quiet", action="store_true")
@@ -273,6 +319,15 @@ def main(argv: list[str] | None = None) -> int:
         val_frames, lr, speed_dropout = int(args.val_frames), float(args.lr), float(args.speed_dropout)
         if not (0.0 <= speed_dropout < 1.0):
             raise ValueError(f"--speed-dropout {args.speed_dropout}: give a share in [0, 1)")
+        kind_weights = {}
+        for flag, text in (("--wait-weight", args.wait_weight), ("--start-weight", args.start_weight)):
+            try:
+                value = float(text)
+            except ValueError:
+                value = math.nan
+            if not (math.isfinite(value) and 0.0 < value <= 1000.0):
+                raise ValueError(f"{flag} {text}: give a draw weight in (0, 1000] (1 = as recorded)")
+            kind_weights[flag] = value
         if epochs < 1 or bs < 1 or min(max_frames, workers, threads, epoch_frames, val_frames) < 0:
             raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --epoch-frames, --val-frames, "
                              "--workers, --threads >= 0")
@@ -292,7 +347,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         entry = train(args.config, args.data, args.out, epochs, args.weighting, args.resume, bs, max_frames, workers,
                       quiet=args.quiet, epoch_frames=epoch_frames, val_frames=val_frames, lr=lr,
-                      speed_dropout=speed_dropout)
+                      speed_dropout=speed_dropout, wait_weight=kind_weights["--wait-weight"],
+                      start_weight=kind_weights["--start-weight"])
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

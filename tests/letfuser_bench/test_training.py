@@ -195,3 +195,60 @@ def test_resumed_training_equals_an_uninterrupted_run(tiny_set: Path, tmp_path: 
         assert torch.equal(x, y), name
     assert main(common + ["--epochs", "1", "--lr", "7", "--out", str(tmp_path / "bad")]) == 2
     assert not (tmp_path / "bad").exists()
+
+
+def _measurement_folder(root: Path, track: list[tuple[float, float]]) -> Path:
+    """A route folder holding only measurements: (x [m], speed [m/s]) per saved frame."""
+    folder = root / "town02_1WN_route0"
+    (folder / "measurements").mkdir(parents=True)
+    for k, (x, speed) in enumerate(track):
+        m = {"x": x, "y": 10.0, "theta": 0.0, "speed": speed, "x_command": x + 20.0, "y_command": 10.0}
+        (folder / "measurements" / f"{k:04d}.json").write_text(json.dumps(m))
+    return folder
+
+
+def test_frame_kinds_tell_waiting_from_starting(tmp_path: Path) -> None:
+    """Standing frames are "starting" exactly when the last label frame lies ≥ 0.5 m away."""
+    from letfuser_bench.dataset import FRAME_KINDS
+
+    #          0 stand     1 stand     2 stand     3 stand     4 stand     5 moving    6 moving
+    track = [(0.0, 0.0), (0.0, 0.0), (0.0, 0.05), (0.0, 0.0), (0.1, 0.3), (0.6, 1.2), (1.5, 2.0),
+             (2.9, 2.8), (4.8, 3.6), (6.8, 4.0)]
+    ds = LeTFuserDataset([_measurement_folder(tmp_path, track)])
+    kinds = ds.frame_kinds()
+    # frame k's last label is frame k + 3: frame 0 → x 0.0 (waits), 1 → 0.1 (waits), 2 → 0.6 (starts),
+    # 3 → 1.5 (starts); 4 (0.3 m/s) and later frames move
+    assert [FRAME_KINDS[c] for c in kinds] == ["waiting", "waiting", "starting", "starting", "moving",
+                                               "moving", "moving"]
+
+
+def test_weighted_epoch_draw_follows_the_kind_weights() -> None:
+    from letfuser_bench.train import epoch_sampler
+
+    kinds = np.array([0] * 80 + [1] * 15 + [2] * 5)
+    gen = torch.Generator()
+    gen.manual_seed(3)
+    plain = list(epoch_sampler(kinds, 50, 1.0, 1.0, gen))
+    assert len(plain) == len(set(plain)) == 50  # as recorded: a draw without replacement
+    gen.manual_seed(3)
+    drawn = kinds[list(epoch_sampler(kinds, 40000, 0.5, 4.0, gen))]
+    expected = np.array([80.0, 15 * 0.5, 5 * 4.0]) / (80 + 7.5 + 20)
+    assert np.allclose(np.bincount(drawn, minlength=3) / drawn.size, expected, atol=0.01)
+    gen.manual_seed(3)
+    assert (kinds[list(epoch_sampler(kinds, 40000, 0.5, 4.0, gen))] == drawn).all()  # seeded
+
+
+def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path: Path) -> None:
+    from letfuser_bench.train import main
+
+    out = tmp_path / "run"
+    assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
+                 "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet",
+                 "--wait-weight", "0.5", "--start-weight", "4"]) == 0
+    entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["wait_weight"] == 0.5 and entry["start_weight"] == 4.0
+    assert sum(entry["kind_shares"].values()) == pytest.approx(1.0, abs=1e-3)
+    for flag, value in (("--start-weight", "0"), ("--wait-weight", "abc"), ("--start-weight", "inf")):
+        bad = tmp_path / f"bad{flag}{value}"
+        assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), flag, value]) == 2
+        assert not bad.exists()
