@@ -296,14 +296,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--batch-size", default=str(TrainConfig.batch_size))
     ap.add_argument("--max-frames", default="0", help="train on at most this many frames (0 = all)")
     ap.add_argument("--epoch-frames", default="0",
-                    help="frames per epoch, drawn at random each epoch (0 = one pass over all)")
+                    help="frames per epoch, drawn at random each epoch (0 = as many as the set holds: one pass "
+                         "unless --wait-weight/--start-weight make the draw weighted)")
     ap.add_argument("--val-frames", default="0", help="validate on this many evenly spaced frames (0 = all)")
     ap.add_argument("--lr", default=str(TrainConfig.lr), help="AdamW learning rate (paper: 1e-4)")
     ap.add_argument("--speed-dropout", default="0", help="share of training samples fed speed 0 (paper: 0)")
     ap.add_argument("--wait-weight", default="1",
-                    help="draw weight of standing frames where the expert stays put (paper: 1)")
+                    help="draw weight in (0, 1000] of standing frames where the expert stays put (paper: 1)")
     ap.add_argument("--start-weight", default="1",
-                    help="draw weight of standing frames where the expert moves off (paper: 1)")
+                    help="draw weight in (0, 1000] of standing frames where the expert moves off (paper: 1)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
     ap.add_argument("--threads", default="0", help="torch threads (0 = default)")
     ap.add_argument("--quiet", action="store_true")

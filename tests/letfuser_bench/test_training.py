@@ -211,7 +211,7 @@ def test_frame_kinds_tell_waiting_from_starting(tmp_path: Path) -> None:
     """Standing frames are "starting" exactly when the last label frame lies ≥ 0.5 m away."""
     from letfuser_bench.dataset import FRAME_KINDS
 
-    #          0 stand     1 stand     2 stand     3 stand     4 stand     5 moving    6 moving
+    #          0 stand     1 stand     2 stand     3 stand     4 moving    5 moving    6 moving
     track = [(0.0, 0.0), (0.0, 0.0), (0.0, 0.05), (0.0, 0.0), (0.1, 0.3), (0.6, 1.2), (1.5, 2.0),
              (2.9, 2.8), (4.8, 3.6), (6.8, 4.0)]
     ds = LeTFuserDataset([_measurement_folder(tmp_path, track)])
@@ -247,7 +247,11 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
                  "--wait-weight", "0.5", "--start-weight", "4"]) == 0
     entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
     assert entry["wait_weight"] == 0.5 and entry["start_weight"] == 4.0
-    assert sum(entry["kind_shares"].values()) == pytest.approx(1.0, abs=1e-3)
+    kinds = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"})).frame_kinds()
+    counts = np.bincount(kinds, minlength=3) * np.array([1.0, 0.5, 4.0])
+    assert counts[1] + counts[2] > 0  # the smoke drive starts from a standstill
+    expected = dict(zip(("moving", "waiting", "starting"), counts / counts.sum()))
+    assert entry["kind_shares"] == pytest.approx(expected, abs=1e-4)
     for flag, value in (("--start-weight", "0"), ("--wait-weight", "abc"), ("--start-weight", "inf")):
         bad = tmp_path / f"bad{flag}{value}"
         assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), flag, value]) == 2
