@@ -27,7 +27,8 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["main", "train", "task_metrics", "TrainConfig", "kind_sampling_weights", "epoch_sampler"]
+__all__ = ["main", "train", "task_metrics", "TrainConfig", "kind_sampling_weights", "epoch_sampler",
+           "dataset_kinds"]
 
 
 class TrainConfig:
@@ -70,6 +71,16 @@ def kind_sampling_weights(kinds: np.ndarray, wait_weight: float, start_weight: f
     """Per-frame draw weights: 1 for moving frames, ``wait_weight`` for waiting and
     ``start_weight`` for starting ones (codes of :meth:`LeTFuserDataset.frame_kinds`)."""
     return np.array([1.0, wait_weight, start_weight])[np.asarray(kinds, dtype=np.int64)]
+
+
+def dataset_kinds(dataset: Any) -> np.ndarray:
+    """Frame kinds (:meth:`LeTFuserDataset.frame_kinds`) of a dataset or of a ``Subset`` of
+    one (``--max-frames``), in the order the sampler indexes it."""
+    from torch.utils.data import Subset
+
+    if isinstance(dataset, Subset):
+        return dataset.dataset.frame_kinds()[np.asarray(dataset.indices, dtype=np.int64)]
+    return dataset.frame_kinds()
 
 
 def epoch_sampler(kinds: np.ndarray, per_epoch: int, wait_weight: float, start_weight: float,
@@ -147,10 +158,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         train_set = Subset(train_set, sorted(rng.choice(len(train_set), max_frames, replace=False).tolist()))
     gen = torch.Generator()
     per_epoch = min(epoch_frames, len(train_set)) if epoch_frames else len(train_set)
-    base = train_set.dataset if isinstance(train_set, Subset) else train_set
-    kinds = base.frame_kinds()
-    if isinstance(train_set, Subset):
-        kinds = kinds[np.asarray(train_set.indices)]
+    kinds = dataset_kinds(train_set)
     sampler = epoch_sampler(kinds, per_epoch, wait_weight, start_weight, gen)
     kind_shares = _kind_shares(kinds, kind_sampling_weights(kinds, wait_weight, start_weight))
     train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,

@@ -220,6 +220,12 @@ def test_frame_kinds_tell_waiting_from_starting(tmp_path: Path) -> None:
     # 3 → 1.5 (starts); 4 (0.3 m/s) and later frames move
     assert [FRAME_KINDS[c] for c in kinds] == ["waiting", "waiting", "starting", "starting", "moving",
                                                "moving", "moving"]
+    # --max-frames trains on a Subset: its kinds follow the subset's order
+    from torch.utils.data import Subset
+
+    from letfuser_bench.train import dataset_kinds
+
+    assert dataset_kinds(Subset(ds, [3, 0, 6, 2])).tolist() == [2, 1, 0, 2]
 
 
 def test_weighted_epoch_draw_follows_the_kind_weights() -> None:
