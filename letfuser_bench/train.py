@@ -2,7 +2,7 @@
 
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
-        [--speed-dropout P] [--wait-weight W] [--start-weight S]
+        [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -107,7 +107,8 @@ def _kind_shares(kinds: np.ndarray, weights: np.ndarray) -> dict[str, float]:
 def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn", resume: str | None = None,
           batch_size: int = TrainConfig.batch_size, max_frames: int = 0, workers: int = 0, seed: int = 0,
           quiet: bool = False, epoch_frames: int = 0, val_frames: int = 0, lr: float = TrainConfig.lr,
-          speed_dropout: float = 0.0, wait_weight: float = 1.0, start_weight: float = 1.0) -> dict[str, Any]:
+          speed_dropout: float = 0.0, wait_weight: float = 1.0, start_weight: float = 1.0,
+          speed_input: bool = True, reset_best: bool = False) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -121,6 +122,15 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     standing car keeps standing (the "inertia" of Codevilla et al., ICCV 2019); hiding it
     now and then makes the network tell from the images whether the way is clear.
     Validation always sees the true speed.
+
+    ``speed_input`` False builds the network without the measured speed as an input
+    (:attr:`LeTFuserConfig.speed_input`); the weights file records it, and an agent must
+    then set ``"model_options": {"speed_input": false}``.
+
+    ``reset_best`` (with ``resume``) starts a new stage of training from a checkpoint: the
+    best validation loss so far, the early-stopping count and the plateau scheduler's record
+    are cleared (the model, optimiser state, learning rate and epoch count are kept), so a
+    stage whose objective differs (e.g. without the speed input) keeps its own best epoch.
 
     ``wait_weight`` and ``start_weight`` (both 1 in the paper) re-weight the draw of
     training frames by kind (:meth:`LeTFuserDataset.frame_kinds`): in the expert's data about
@@ -138,6 +148,18 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     from letfuser_bench.dataset import LeTFuserDataset, route_folders
     from letfuser_bench.losses import TASKS, TaskWeighting, task_losses
 
+    if reset_best and not resume:
+        raise ValueError("--reset-best needs --resume CKPT (the checkpoint to start the new stage from)")
+    if speed_input is False and speed_dropout > 0.0:
+        raise ValueError("--speed-dropout has no effect with --no-speed-input (the network never sees the speed)")
+    ckpt = torch.load(resume, map_location="cpu", weights_only=True) if resume else None
+    if ckpt is not None:
+        trained_with = bool(ckpt.get("speed_input", True))  # checkpoints before the flag all read the speed
+        if trained_with != speed_input and not reset_best:
+            raise ValueError(
+                f"--resume {resume}: the checkpoint was trained {'with' if trained_with else 'without'} the speed "
+                f"input; {'drop' if trained_with else 'add'} --no-speed-input to continue it, or add "
+                f"--reset-best to start a new stage {'without' if not speed_input else 'with'} it")
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     out_dir = Path(out)
@@ -164,20 +186,22 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,
                               drop_last=per_epoch > batch_size)
     val_loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, num_workers=workers)
-    model = build_model(config)
+    model = build_model(config, speed_input=speed_input)
     opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=TrainConfig.weight_decay)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=TrainConfig.plateau_factor,
                                                        patience=TrainConfig.plateau_patience, min_lr=TrainConfig.min_lr)
     mtl = TaskWeighting(weighting, model, lr=lr)
     start_epoch, best, since_best = 0, math.inf, 0
-    if resume:
-        ckpt = torch.load(resume, map_location="cpu", weights_only=True)
+    if ckpt is not None:
         model.load_state_dict(ckpt["model"])
         opt.load_state_dict(ckpt["optimizer"])
         sched.load_state_dict(ckpt["scheduler"])
         with torch.no_grad():
             mtl.weights.copy_(ckpt["task_weights"])
         start_epoch, best, since_best = int(ckpt["epoch"]) + 1, float(ckpt["best"]), int(ckpt["since_best"])
+        if reset_best:
+            best, since_best = math.inf, 0
+            sched.best, sched.num_bad_epochs, sched.cooldown_counter = sched.mode_worse, 0, 0
         if "rng" in ckpt:  # dropout and drop-path draws continue as if never interrupted
             torch.set_rng_state(ckpt["rng"])
     log_path = out_dir / "log.jsonl"
@@ -219,12 +243,14 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "metrics": metrics, "seconds": time.perf_counter() - t0, "best": best,
                  "train_frames": len(train_set), "epoch_frames": per_epoch, "val_frames": len(val_set),
                  "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
-                 "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares}
+                 "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares,
+                 "speed_input": speed_input}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                     "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
-                    "since_best": since_best, "rng": torch.get_rng_state()}, out_dir / "last.pt.tmp")
+                    "since_best": since_best, "rng": torch.get_rng_state(), "speed_input": speed_input},
+                   out_dir / "last.pt.tmp")
         os.replace(out_dir / "last.pt.tmp", out_dir / "last.pt")
         plot_curves(log_path, out_dir / "curves.png")
         if not quiet:
@@ -317,6 +343,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--val-frames", default="0", help="validate on this many evenly spaced frames (0 = all)")
     ap.add_argument("--lr", default=str(TrainConfig.lr), help="AdamW learning rate (paper: 1e-4)")
     ap.add_argument("--speed-dropout", default="0", help="share of training samples fed speed 0 (paper: 0)")
+    ap.add_argument("--no-speed-input", action="store_true",
+                    help="the network does not see the measured speed (the shipped weights; paper: it does)")
+    ap.add_argument("--reset-best", action="store_true",
+                    help="with --resume: start a new stage (clear the best validation loss and the plateau count)")
     ap.add_argument("--wait-weight", default="1",
                     help="draw weight in (0, 1000] of standing frames where the expert stays put (paper: 1)")
     ap.add_argument("--start-weight", default="1",
@@ -367,7 +397,8 @@ def main(argv: list[str] | None = None) -> int:
         entry = train(args.config, args.data, args.out, epochs, args.weighting, args.resume, bs, max_frames, workers,
                       quiet=args.quiet, epoch_frames=epoch_frames, val_frames=val_frames, lr=lr,
                       speed_dropout=speed_dropout, wait_weight=kind_weights["--wait-weight"],
-                      start_weight=kind_weights["--start-weight"])
+                      start_weight=kind_weights["--start-weight"], speed_input=not args.no_speed_input,
+                      reset_best=args.reset_best)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -238,6 +238,13 @@ class LeTFuserConfig:
     """Bound steer/throttle/brake to their ranges with a straight-through clamp
     (the value is clamped, the gradient passes as if it were not)."""
 
+    speed_input: bool = True
+    """False feeds 0 in place of the measured speed to the measurement encoder, in
+    training and driving alike (not the paper's network, which reads the speed). With
+    the speed as an input, imitation learns to replay it ("standing → keep standing",
+    the inertia of Codevilla et al., ICCV 2019); without it, the waypoints' spacing has
+    to come from the scene. The speed head still predicts the speed from the image."""
+
     normalize_0_255: bool = False
     """True reproduces the code's bug: ImageNet mean/std applied to 0–255 values.
     False (default) divides by 255 first."""
@@ -405,6 +412,14 @@ def named_config(
     if name not in _NAMED:
         raise ValueError(f"unknown model config {name!r}; choose one of {sorted(_NAMED)}")
     cfg = _NAMED[name]()
+    flags = dict(no_cvt=no_cvt, no_side_sdc=no_side_sdc, no_control_branch=no_control_branch,
+                 include_unused_sdc_stages=include_unused_sdc_stages)
+    flags.update({k: v for k, v in overrides.items() if isinstance(getattr(cfg, k, None), bool)})
+    if isinstance(sdc, dict):
+        flags.update({f"sdc.{k}": v for k, v in sdc.items() if isinstance(getattr(cfg.sdc, k, None), bool)})
+    for key, value in flags.items():
+        if not isinstance(value, bool):  # JSON "false" is a non-empty string, i.e. true
+            raise ValueError(f"{key} must be true or false, not {value!r}")
     if isinstance(sdc, dict):
         sdc = _build(SDCConfig, {k: tuple(v) if isinstance(v, list) else v for k, v in sdc.items()})
     if sdc is not None:

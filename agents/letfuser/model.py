@@ -40,7 +40,7 @@ class LeTFuser(nn.Module):
     - ``rgb`` ``(B, 3, 160, 768)`` float, 0–255 values, RGB order;
     - ``depth`` ``(B, 1, 160, 768)`` planar depth [m];
     - ``target_point`` ``(B, 2)`` [m], local frame: x right, y = −forward;
-    - ``speed`` ``(B, 1)`` [m/s];
+    - ``speed`` ``(B, 1)`` [m/s] (replaced by 0 when ``config.speed_input`` is False);
     - ``command`` ``(B,)`` int64 in 0..5 (``RoadOption.value − 1``).
 
     Returns a dict: ``segmentation`` ``(B, 23, 160, 768)`` sigmoid scores;
@@ -194,7 +194,8 @@ class LeTFuser(nn.Module):
         tls_bias = self.tls_biasing_bypass(f3)
         speed_pred = self.speed_head(token)[:, 0]
         one_hot = F.one_hot(command.long(), N_COMMANDS).to(tp.dtype)
-        meas = self.measurements(torch.cat([tp, speed.float(), one_hot], dim=1))
+        speed_in = speed.float() if cfg.speed_input else torch.zeros_like(speed, dtype=tp.dtype)
+        meas = self.measurements(torch.cat([tp, speed_in, one_hot], dim=1))
         hx = torch.cat([self.necks_net(self.fuse_BN(torch.cat([f3, sc], dim=1))), meas], dim=1)
         # waypoint branch
         xy = tp.new_zeros(b, 2)

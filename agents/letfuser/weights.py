@@ -29,10 +29,10 @@ FORMAT_VERSION = 1
 class WeightsError(AgentInputError):
     """A weights file is missing, unreadable, or made for another model config."""
 
-    def __init__(self, path: str | os.PathLike[str], problem: str) -> None:
+    def __init__(self, path: str | os.PathLike[str], problem: str, hint: str | None = None) -> None:
         self.path = str(path)
         self.problem = problem
-        super().__init__(f"weights file '{self.path}': {problem}. {TRAINING_HINT}")
+        super().__init__(f"weights file '{self.path}': {problem}. {hint or TRAINING_HINT}")
 
 
 TRAINING_HINT = ("To make one: python -m letfuser_bench.collect --out DATA, then python -m letfuser_bench.train "
@@ -139,6 +139,12 @@ def load_weights(model: torch.nn.Module, path: str | os.PathLike[str]) -> torch.
         diff = config_diff(file_cfg, cfg)
         if diff:
             shown = "; ".join(diff[:6]) + (f"; … ({len(diff)} differences)" if len(diff) > 6 else "")
+            if file_cfg.name == cfg.name:
+                raise WeightsError(path, f"made for another variant of model config {cfg.name!r} (file != this "
+                                         f"model): {shown}",
+                                   hint="If the file is the one you want, build the model with the file's options "
+                                        "(agent config: \"model_options\", e.g. {\"speed_input\": false}; "
+                                        "read_weights_config(path) gives them all)")
             raise WeightsError(
                 path, f"made for model config {file_cfg.name!r}, not this {cfg.name!r} model: {shown}"
             )

@@ -264,6 +264,51 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
         assert not bad.exists()
 
 
+def test_train_cli_without_the_speed_input_records_it_in_the_weights(tiny_set: Path, tmp_path: Path) -> None:
+    from agents.letfuser import build_model
+    from agents.letfuser.weights import WeightsError, load_weights, read_weights_config
+    from letfuser_bench.train import main
+
+    out = tmp_path / "run"
+    assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
+                 "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet", "--no-speed-input"]) == 0
+    assert json.loads((out / "log.jsonl").read_text().splitlines()[-1])["speed_input"] is False
+    assert read_weights_config(out / "best.safetensors").speed_input is False
+    load_weights(build_model("lite", speed_input=False), out / "best.safetensors")
+    with pytest.raises(WeightsError, match="speed_input"):  # an agent must ask for the same network
+        load_weights(build_model("lite"), out / "best.safetensors")
+
+
+def test_reset_best_starts_a_new_stage_from_a_checkpoint(tiny_set: Path, tmp_path: Path,
+                                                         capsys: pytest.CaptureFixture) -> None:
+    from letfuser_bench.train import main
+
+    out = tmp_path / "run"
+    common = ["--config", "lite", "--data", str(tiny_set), "--out", str(out), "--epoch-frames", "4",
+              "--val-frames", "2", "--batch-size", "2", "--quiet"]
+    assert main(common + ["--epochs", "1"]) == 0
+    ckpt = torch.load(out / "last.pt", weights_only=True)
+    ckpt["best"] = 0.0  # a record no epoch can beat: without --reset-best nothing new would be kept
+    ckpt["scheduler"]["best"], ckpt["scheduler"]["num_bad_epochs"] = 0.0, 3  # one more bad epoch halves the lr
+    torch.save(ckpt, out / "last.pt")
+    assert main(common + ["--epochs", "2", "--resume", str(out / "last.pt"), "--reset-best"]) == 0
+    entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["epoch"] == 2 and entry["best"] == entry["val_total"] > 0.0
+    assert entry["lr"] == entry["lr_initial"]  # the plateau record was cleared too
+    info = json.loads((out / "best.json").read_text())
+    assert info["extra"]["epoch"] == 2
+    lines = (out / "log.jsonl").read_text()
+    assert main(common + ["--epochs", "3", "--reset-best"]) == 2  # nothing to start from
+    # a stage that drops the speed input must say so: resuming across the switch needs --reset-best
+    assert main(common + ["--epochs", "3", "--resume", str(out / "last.pt"), "--no-speed-input"]) == 2
+    assert "--reset-best" in capsys.readouterr().err
+    assert (out / "log.jsonl").read_text() == lines  # nothing written
+    bad = tmp_path / "bad"
+    assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), "--no-speed-input",
+                 "--speed-dropout", "0.3"]) == 2
+    assert not bad.exists()
+
+
 @pytest.mark.parametrize("flag, value", [("--lr", "fast"), ("--epochs", "2.5"), ("--speed-dropout", "half"),
                                          ("--batch-size", "x"), ("--val-frames", "")])
 def test_a_non_numeric_flag_is_named(tmp_path: Path, capsys: pytest.CaptureFixture, flag: str, value: str) -> None:

@@ -136,3 +136,28 @@ def test_normalisation_options() -> None:
                                                                 (1 - 0.406) / 0.225]))
     torch.testing.assert_close(coded[0, :, 0, 0], torch.tensor([(255 - 0.485) / 0.229, (255 - 0.456) / 0.224,
                                                                 (255 - 0.406) / 0.225]))
+
+
+def test_without_the_speed_input_the_plan_ignores_the_measured_speed(inputs) -> None:
+    rgb, depth, tp, _, cmd = inputs(1)
+    standing, fast = torch.zeros(1, 1), torch.full((1, 1), 8.0)
+    torch.manual_seed(0)
+    with_speed = build_model("lite")
+    torch.manual_seed(0)
+    without = build_model("lite", speed_input=False)
+    assert not without.config.speed_input and config_from_dict(config_to_dict(without.config)) == without.config
+    with torch.inference_mode():
+        a, b = (with_speed(rgb, depth, tp, s, cmd) for s in (standing, fast))
+        c, d = (without(rgb, depth, tp, s, cmd) for s in (standing, fast))
+    assert not torch.allclose(a["waypoints"], b["waypoints"])  # the paper's network reads the speed
+    for key in ("waypoints", "throttle", "brake", "steer"):
+        assert torch.equal(c[key], d[key])
+        torch.testing.assert_close(c[key], a[key])  # same weights, fed 0: as the full network at standstill
+
+
+@pytest.mark.parametrize("option", ["speed_input", "no_side_sdc", "normalize_0_255"])
+def test_a_switch_given_as_a_string_is_refused(option: str) -> None:
+    with pytest.raises(ValueError, match=f"{option} must be true or false, not 'false'"):
+        named_config("lite", **{option: "false"})
+    with pytest.raises(ValueError, match="sdc.side_maps must be true or false"):
+        named_config("lite", sdc={"side_maps": "false"})
