@@ -170,12 +170,20 @@ def test_config_errors(tmp_path: Path) -> None:
         LeTFuserAgent(str(tmp_path / "absent.json"))
     with pytest.raises(AgentConfigError, match="bad model config"):
         LeTFuserAgent(write_config(tmp_path, model="giant"))
+    with pytest.raises(AgentConfigError, match="speed_input must be true or false"):
+        LeTFuserAgent(write_config(tmp_path, model_options={"speed_input": "false"}))
 
 
 def test_weights_for_another_config(tmp_path: Path) -> None:
     save_weights(build_model("lite", no_side_sdc=True), tmp_path / "other.safetensors")
     with pytest.raises(WeightsError, match="side_maps"):
         LeTFuserAgent(write_config(tmp_path, weights="other.safetensors", allow_random_init=False))
+    save_weights(build_model("lite", speed_input=False), tmp_path / "no_speed.safetensors")
+    with pytest.raises(WeightsError, match="speed_input: False != True.*model_options"):
+        LeTFuserAgent(write_config(tmp_path, weights="no_speed.safetensors", allow_random_init=False))
+    agent = LeTFuserAgent(write_config(tmp_path, weights="no_speed.safetensors", allow_random_init=False,
+                                       model_options={"speed_input": False}))
+    assert agent.model.config.speed_input is False
 
 
 def test_shipped_configs() -> None:
@@ -198,6 +206,15 @@ def test_default_config_loads_the_shipped_lite_weights() -> None:
     assert (shipped.parent / "MODEL_CARD.md").is_file()
     meta = json.loads(shipped.with_suffix(".json").read_text())
     assert "Acc_TL" in json.dumps(meta) and "epoch" in json.dumps(meta), "the sidecar records its training"
+    assert a.model.config.speed_input is False  # the shipped network does not read the speed (MODEL_CARD.md)
+
+
+def test_the_shipped_network_with_the_speed_input_loads() -> None:
+    """configs/lite_speed.json: the earlier shipped file, with the paper's inputs (the speed among them)."""
+    root = Path(__file__).resolve().parents[3] / "agents" / "letfuser" / "configs"
+    a = LeTFuserAgent(str(root / "lite_speed.json"))
+    assert a.model.config.speed_input is True and a.model.config.name == "lite"
+    assert json.loads(Path(a.settings["weights"]).with_suffix(".json").read_text())["extra"]["epoch"] == 13
 
 
 def test_depth_decoding_without_image_shape() -> None:

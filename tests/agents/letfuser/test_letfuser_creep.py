@@ -148,6 +148,7 @@ def test_nearest_road_depth_matches_the_ground_plane() -> None:
 def test_shipped_creep_config() -> None:
     root = Path(__file__).resolve().parents[3] / "agents" / "letfuser" / "configs"
     settings = json.loads((root / "lite_creep.json").read_text())
-    assert settings["creep"] == {} and settings["weights"] == json.loads((root / "lite.json").read_text())["weights"]
+    default = json.loads((root / "lite.json").read_text())
+    assert settings["creep"] == {} and {k: settings[k] for k in default} == default  # the default agent + creep
     a = LeTFuserAgent(str(root / "lite_creep.json"))
     assert a.creeper is not None and a.creeper.config == CreepConfig()
