@@ -104,6 +104,23 @@ def _kind_shares(kinds: np.ndarray, weights: np.ndarray) -> dict[str, float]:
     return {name: round(float(weights[kinds == code].sum()) / total, 4) for code, name in enumerate(FRAME_KINDS)}
 
 
+def _load_checkpoint(path: str) -> dict[str, Any]:
+    """A ``last.pt`` written by :func:`train` (never unpickles code); ValueError naming the file otherwise."""
+    import torch
+
+    try:
+        ckpt = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # corrupt, truncated, or not a torch file at all
+        raise ValueError(f"--resume {path}: not a readable training checkpoint ({type(exc).__name__}); "
+                         f"give the last.pt that python -m letfuser_bench.train wrote") from None
+    missing = [k for k in ("model", "optimizer", "scheduler", "task_weights", "epoch", "best", "since_best")
+               if not isinstance(ckpt, dict) or k not in ckpt]
+    if missing:
+        raise ValueError(f"--resume {path}: not a training checkpoint (missing {', '.join(missing)}); "
+                         f"give the last.pt that python -m letfuser_bench.train wrote")
+    return ckpt
+
+
 def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn", resume: str | None = None,
           batch_size: int = TrainConfig.batch_size, max_frames: int = 0, workers: int = 0, seed: int = 0,
           quiet: bool = False, epoch_frames: int = 0, val_frames: int = 0, lr: float = TrainConfig.lr,
@@ -152,7 +169,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         raise ValueError("--reset-best needs --resume CKPT (the checkpoint to start the new stage from)")
     if speed_input is False and speed_dropout > 0.0:
         raise ValueError("--speed-dropout has no effect with --no-speed-input (the network never sees the speed)")
-    ckpt = torch.load(resume, map_location="cpu", weights_only=True) if resume else None
+    ckpt = _load_checkpoint(resume) if resume else None
     if ckpt is not None:
         trained_with = bool(ckpt.get("speed_input", True))  # checkpoints before the flag all read the speed
         if trained_with != speed_input and not reset_best:

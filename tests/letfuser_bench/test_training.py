@@ -303,6 +303,14 @@ def test_reset_best_starts_a_new_stage_from_a_checkpoint(tiny_set: Path, tmp_pat
     assert main(common + ["--epochs", "3", "--resume", str(out / "last.pt"), "--no-speed-input"]) == 2
     assert "--reset-best" in capsys.readouterr().err
     assert (out / "log.jsonl").read_text() == lines  # nothing written
+    junk = tmp_path / "junk.pt"
+    junk.write_bytes(b"not a checkpoint")
+    assert main(common + ["--epochs", "3", "--resume", str(junk)]) == 2
+    assert "not a readable training checkpoint" in capsys.readouterr().err
+    torch.save({"model": {}}, junk)
+    assert main(common + ["--epochs", "3", "--resume", str(junk)]) == 2
+    assert "missing optimizer" in capsys.readouterr().err
+    assert (out / "log.jsonl").read_text() == lines
     bad = tmp_path / "bad"
     assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), "--no-speed-input",
                  "--speed-dropout", "0.3"]) == 2
