@@ -15,7 +15,8 @@ Each item (one saved frame with its three successors in the same route):
 :meth:`LeTFuserDataset.frame_kinds` sorts the frames into moving, waiting (standing,
 and the expert stays put over the label horizon) and starting (standing, and the
 expert moves off within it), so training can re-weight them (``train --wait-weight``,
-``--start-weight``).
+``--start-weight``); :meth:`LeTFuserDataset.frame_flags` marks the frames whose labels
+stop for a traffic light or turn (``--light-weight``, ``--turn-weight``).
 """
 from __future__ import annotations
 
@@ -30,7 +31,8 @@ from torch.utils.data import Dataset
 
 from envs.sensors import decode_depth
 
-__all__ = ["FRAME_KINDS", "LeTFuserDataset", "route_folders", "to_code_frame", "STILL_SPEED", "START_DISTANCE"]
+__all__ = ["FRAME_KINDS", "FRAME_FLAGS", "LeTFuserDataset", "route_folders", "to_code_frame", "STILL_SPEED",
+           "START_DISTANCE", "TURN_ANGLE"]
 
 STILL_SPEED = 0.1
 """A frame counts as standing below this speed [m/s] (the leaderboard's blocked threshold)."""
@@ -38,6 +40,10 @@ START_DISTANCE = 0.5
 """A standing frame counts as starting when the expert is this far [m] from it at the last label frame."""
 FRAME_KINDS = ("moving", "waiting", "starting")
 """Names of the codes :meth:`LeTFuserDataset.frame_kinds` returns (0, 1, 2)."""
+TURN_ANGLE = math.radians(15.0)
+"""A frame counts as turning when the heading at its last label frame differs by this much [rad]."""
+FRAME_FLAGS = ("light", "turn")
+"""Keys of :meth:`LeTFuserDataset.frame_flags`."""
 
 
 def to_code_frame(dx: float, dy: float, theta: float) -> tuple[float, float]:
@@ -110,6 +116,19 @@ class LeTFuserDataset(Dataset):
             last = meas[k + self.horizon]
             kinds[i] = 2 if math.hypot(last["x"] - m["x"], last["y"] - m["y"]) >= START_DISTANCE else 1
         return kinds
+
+    def frame_flags(self) -> dict[str, np.ndarray]:
+        """Per item, from the measurements alone: ``light``, the expert stops for a traffic light
+        (``light_hazard``) in this frame or within the label horizon, so the approach to the stop
+        line counts too; ``turn``, the heading at the last label frame differs by
+        :data:`TURN_ANGLE` or more (bends and junction turns)."""
+        light = np.zeros(len(self.items), dtype=bool)
+        turn = np.zeros(len(self.items), dtype=bool)
+        for i, (_, k, meas) in enumerate(self.items):
+            light[i] = any(bool(meas[k + j].get("light_hazard", False)) for j in range(self.horizon + 1))
+            dtheta = (meas[k + self.horizon]["theta"] - meas[k]["theta"] + math.pi) % (2.0 * math.pi) - math.pi
+            turn[i] = abs(dtheta) >= TURN_ANGLE
+        return {"light": light, "turn": turn}
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         d, k, meas = self.items[i]

@@ -3,6 +3,7 @@
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
         [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
+        [--light-weight L] [--turn-weight T]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -27,8 +28,8 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["main", "train", "task_metrics", "TrainConfig", "kind_sampling_weights", "epoch_sampler",
-           "dataset_kinds"]
+__all__ = ["main", "train", "task_metrics", "TrainConfig", "kind_sampling_weights", "draw_weights", "epoch_sampler",
+           "dataset_kinds", "dataset_flags"]
 
 
 class TrainConfig:
@@ -73,6 +74,27 @@ def kind_sampling_weights(kinds: np.ndarray, wait_weight: float, start_weight: f
     return np.array([1.0, wait_weight, start_weight])[np.asarray(kinds, dtype=np.int64)]
 
 
+def draw_weights(kinds: np.ndarray, flags: dict[str, np.ndarray], wait_weight: float = 1.0,
+                 start_weight: float = 1.0, light_weight: float = 1.0, turn_weight: float = 1.0) -> np.ndarray:
+    """Per-frame draw weights: the kind's weight (:func:`kind_sampling_weights`), times
+    ``light_weight`` for frames flagged ``light`` and ``turn_weight`` for frames flagged
+    ``turn`` (:meth:`LeTFuserDataset.frame_flags`); a frame with both flags gets both."""
+    weights = kind_sampling_weights(kinds, wait_weight, start_weight)
+    weights = weights * np.where(flags["light"], light_weight, 1.0)
+    return weights * np.where(flags["turn"], turn_weight, 1.0)
+
+
+def dataset_flags(dataset: Any) -> dict[str, np.ndarray]:
+    """:meth:`LeTFuserDataset.frame_flags` of a dataset or of a ``Subset`` of one, in the
+    order the sampler indexes it."""
+    from torch.utils.data import Subset
+
+    if isinstance(dataset, Subset):
+        rows = np.asarray(dataset.indices, dtype=np.int64)
+        return {k: v[rows] for k, v in dataset.dataset.frame_flags().items()}
+    return dataset.frame_flags()
+
+
 def dataset_kinds(dataset: Any) -> np.ndarray:
     """Frame kinds (:meth:`LeTFuserDataset.frame_kinds`) of a dataset or of a ``Subset`` of
     one (``--max-frames``), in the order the sampler indexes it."""
@@ -83,17 +105,17 @@ def dataset_kinds(dataset: Any) -> np.ndarray:
     return dataset.frame_kinds()
 
 
-def epoch_sampler(kinds: np.ndarray, per_epoch: int, wait_weight: float, start_weight: float,
-                  generator: Any) -> Any:
-    """The draw of one epoch's training frames: uniform without replacement when both
-    weights are 1 (as recorded), else weighted by frame kind with replacement."""
+def epoch_sampler(weights: np.ndarray, per_epoch: int, generator: Any) -> Any:
+    """The draw of one epoch's training frames, given per-frame draw weights
+    (:func:`draw_weights`): uniform without replacement when every weight is 1 (as
+    recorded), else weighted, with replacement."""
     import torch
 
-    if wait_weight == 1.0 and start_weight == 1.0:
-        return torch.utils.data.RandomSampler(range(len(kinds)), num_samples=per_epoch, generator=generator)
-    weights = torch.from_numpy(kind_sampling_weights(kinds, wait_weight, start_weight))
-    return torch.utils.data.WeightedRandomSampler(weights, num_samples=per_epoch, replacement=True,
-                                                  generator=generator)
+    weights = np.asarray(weights, dtype=np.float64)
+    if np.all(weights == 1.0):
+        return torch.utils.data.RandomSampler(range(len(weights)), num_samples=per_epoch, generator=generator)
+    return torch.utils.data.WeightedRandomSampler(torch.from_numpy(weights), num_samples=per_epoch,
+                                                  replacement=True, generator=generator)
 
 
 def _kind_shares(kinds: np.ndarray, weights: np.ndarray) -> dict[str, float]:
@@ -102,6 +124,12 @@ def _kind_shares(kinds: np.ndarray, weights: np.ndarray) -> dict[str, float]:
 
     total = float(weights.sum())
     return {name: round(float(weights[kinds == code].sum()) / total, 4) for code, name in enumerate(FRAME_KINDS)}
+
+
+def _flag_shares(flags: dict[str, np.ndarray], weights: np.ndarray) -> dict[str, float]:
+    """The expected share of frames with each flag in an epoch's draw."""
+    total = float(weights.sum())
+    return {name: round(float(weights[mask].sum()) / total, 4) for name, mask in flags.items()}
 
 
 def _load_checkpoint(path: str) -> dict[str, Any]:
@@ -125,7 +153,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
           batch_size: int = TrainConfig.batch_size, max_frames: int = 0, workers: int = 0, seed: int = 0,
           quiet: bool = False, epoch_frames: int = 0, val_frames: int = 0, lr: float = TrainConfig.lr,
           speed_dropout: float = 0.0, wait_weight: float = 1.0, start_weight: float = 1.0,
-          speed_input: bool = True, reset_best: bool = False) -> dict[str, Any]:
+          speed_input: bool = True, reset_best: bool = False, light_weight: float = 1.0,
+          turn_weight: float = 1.0) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -156,6 +185,13 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     the loss and stuck for good on the road. With either weight ≠ 1 an epoch is a weighted
     draw with replacement (of ``epoch_frames`` frames, or as many as the set holds), seeded
     as above; the log records the expected share of each kind.
+
+    ``light_weight`` and ``turn_weight`` (both 1 in the paper) multiply the draw weight of
+    the frames :meth:`LeTFuserDataset.frame_flags` marks: the expert stopping for a red
+    light (about 12 % of the frames, nearly all standing; without the speed input the
+    network must see the light to keep standing) and the expert turning by 15° or more
+    within the label horizon (about 4 %; the network under-steers in bends). The log
+    records the expected share of each flag in the draw.
     """
     import torch
     from torch.utils.data import DataLoader, Subset
@@ -197,9 +233,10 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         train_set = Subset(train_set, sorted(rng.choice(len(train_set), max_frames, replace=False).tolist()))
     gen = torch.Generator()
     per_epoch = min(epoch_frames, len(train_set)) if epoch_frames else len(train_set)
-    kinds = dataset_kinds(train_set)
-    sampler = epoch_sampler(kinds, per_epoch, wait_weight, start_weight, gen)
-    kind_shares = _kind_shares(kinds, kind_sampling_weights(kinds, wait_weight, start_weight))
+    kinds, flags = dataset_kinds(train_set), dataset_flags(train_set)
+    weights = draw_weights(kinds, flags, wait_weight, start_weight, light_weight, turn_weight)
+    sampler = epoch_sampler(weights, per_epoch, gen)
+    kind_shares, flag_shares = _kind_shares(kinds, weights), _flag_shares(flags, weights)
     train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,
                               drop_last=per_epoch > batch_size)
     val_loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, num_workers=workers)
@@ -261,6 +298,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "train_frames": len(train_set), "epoch_frames": per_epoch, "val_frames": len(val_set),
                  "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
                  "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares,
+                 "light_weight": light_weight, "turn_weight": turn_weight, "flag_shares": flag_shares,
                  "speed_input": speed_input}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
@@ -356,7 +394,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-frames", default="0", help="train on at most this many frames (0 = all)")
     ap.add_argument("--epoch-frames", default="0",
                     help="frames per epoch, drawn at random each epoch (0 = as many as the set holds: one pass "
-                         "unless --wait-weight/--start-weight make the draw weighted)")
+                         "unless a --*-weight flag makes the draw weighted)")
     ap.add_argument("--val-frames", default="0", help="validate on this many evenly spaced frames (0 = all)")
     ap.add_argument("--lr", default=str(TrainConfig.lr), help="AdamW learning rate (paper: 1e-4)")
     ap.add_argument("--speed-dropout", default="0", help="share of training samples fed speed 0 (paper: 0)")
@@ -368,6 +406,11 @@ def main(argv: list[str] | None = None) -> int:
                     help="draw weight in (0, 1000] of standing frames where the expert stays put (paper: 1)")
     ap.add_argument("--start-weight", default="1",
                     help="draw weight in (0, 1000] of standing frames where the expert moves off (paper: 1)")
+    ap.add_argument("--light-weight", default="1",
+                    help="draw-weight factor in (0, 1000] of frames where the expert stops for a red light (paper: 1)")
+    ap.add_argument("--turn-weight", default="1",
+                    help="draw-weight factor in (0, 1000] of frames where the expert turns by 15 deg or more "
+                         "within the label horizon (paper: 1)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
     ap.add_argument("--threads", default="0", help="torch threads (0 = default)")
     ap.add_argument("--quiet", action="store_true")
@@ -386,7 +429,8 @@ def main(argv: list[str] | None = None) -> int:
         if not (0.0 <= speed_dropout < 1.0):
             raise ValueError(f"--speed-dropout {args.speed_dropout}: give a share in [0, 1)")
         kind_weights = {}
-        for flag, text in (("--wait-weight", args.wait_weight), ("--start-weight", args.start_weight)):
+        for flag, text in (("--wait-weight", args.wait_weight), ("--start-weight", args.start_weight),
+                           ("--light-weight", args.light_weight), ("--turn-weight", args.turn_weight)):
             try:
                 value = float(text)
             except ValueError:
@@ -415,7 +459,8 @@ def main(argv: list[str] | None = None) -> int:
                       quiet=args.quiet, epoch_frames=epoch_frames, val_frames=val_frames, lr=lr,
                       speed_dropout=speed_dropout, wait_weight=kind_weights["--wait-weight"],
                       start_weight=kind_weights["--start-weight"], speed_input=not args.no_speed_input,
-                      reset_best=args.reset_best)
+                      reset_best=args.reset_best, light_weight=kind_weights["--light-weight"],
+                      turn_weight=kind_weights["--turn-weight"])
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -197,12 +197,15 @@ def test_resumed_training_equals_an_uninterrupted_run(tiny_set: Path, tmp_path: 
     assert not (tmp_path / "bad").exists()
 
 
-def _measurement_folder(root: Path, track: list[tuple[float, float]]) -> Path:
-    """A route folder holding only measurements: (x [m], speed [m/s]) per saved frame."""
+def _measurement_folder(root: Path, track: list[tuple[float, float]], thetas: list[float] | None = None,
+                        light: list[bool] | None = None) -> Path:
+    """A route folder holding only measurements: (x [m], speed [m/s]) per saved frame, with
+    optional headings [rad] and ``light_hazard`` flags."""
     folder = root / "town02_1WN_route0"
     (folder / "measurements").mkdir(parents=True)
     for k, (x, speed) in enumerate(track):
-        m = {"x": x, "y": 10.0, "theta": 0.0, "speed": speed, "x_command": x + 20.0, "y_command": 10.0}
+        m = {"x": x, "y": 10.0, "theta": thetas[k] if thetas else 0.0, "speed": speed, "x_command": x + 20.0,
+             "y_command": 10.0, "light_hazard": bool(light[k]) if light else False}
         (folder / "measurements" / f"{k:04d}.json").write_text(json.dumps(m))
     return folder
 
@@ -228,20 +231,57 @@ def test_frame_kinds_tell_waiting_from_starting(tmp_path: Path) -> None:
     assert dataset_kinds(Subset(ds, [3, 0, 6, 2])).tolist() == [2, 1, 0, 2]
 
 
+def test_frame_flags_mark_light_stops_and_turns(tmp_path: Path) -> None:
+    """``light``: a light hazard in the frame or within its 3 label frames (the approach counts);
+    ``turn``: the heading 3 frames on differs by 15° or more, either way and across ±π."""
+    from letfuser_bench.train import dataset_flags
+
+    track = [(float(k), 2.0) for k in range(10)]
+    deg = math.radians
+    #         0    1    2    3    4     5          6          7          8          9
+    thetas = [0.0, 0.0, 0.0, 0.0, 0.0, deg(14.0), deg(-15.5), deg(175), deg(175), deg(-170)]
+    light = [False, False, False, False, False, False, True, False, False, False]
+    ds = LeTFuserDataset([_measurement_folder(tmp_path, track, thetas, light)])
+    flags = ds.frame_flags()
+    # 7 items (frames 0..6); frame k looks at frames k..k+3
+    assert flags["light"].tolist() == [False, False, False, True, True, True, True]
+    # heading k+3 − k: 0, 0, 14°, −15.5°, 175°, 161°, −154.5° (frame 9 − 6 across ±π)
+    assert flags["turn"].tolist() == [False, False, False, True, True, True, True]
+    from torch.utils.data import Subset
+
+    sub = dataset_flags(Subset(ds, [6, 0, 3]))
+    assert sub["light"].tolist() == [True, False, True] and sub["turn"].tolist() == [True, False, True]
+
+
+def test_draw_weights_multiply_kind_and_flag_weights() -> None:
+    from letfuser_bench.train import draw_weights
+
+    kinds = np.array([0, 1, 2, 0, 2])
+    flags = {"light": np.array([False, True, False, True, True]), "turn": np.array([True, False, False, True, False])}
+    assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0).tolist() == [3.0, 1.0, 4.0, 6.0, 8.0]
+    assert draw_weights(kinds, flags).tolist() == [1.0] * 5
+
+
 def test_weighted_epoch_draw_follows_the_kind_weights() -> None:
-    from letfuser_bench.train import epoch_sampler
+    from letfuser_bench.train import draw_weights, epoch_sampler
 
     kinds = np.array([0] * 80 + [1] * 15 + [2] * 5)
+    no_flags = {"light": np.zeros(100, dtype=bool), "turn": np.zeros(100, dtype=bool)}
     gen = torch.Generator()
     gen.manual_seed(3)
-    plain = list(epoch_sampler(kinds, 50, 1.0, 1.0, gen))
+    plain = list(epoch_sampler(draw_weights(kinds, no_flags), 50, gen))
     assert len(plain) == len(set(plain)) == 50  # as recorded: a draw without replacement
     gen.manual_seed(3)
-    drawn = kinds[list(epoch_sampler(kinds, 40000, 0.5, 4.0, gen))]
+    weights = draw_weights(kinds, no_flags, 0.5, 4.0)
+    drawn = kinds[list(epoch_sampler(weights, 40000, gen))]
     expected = np.array([80.0, 15 * 0.5, 5 * 4.0]) / (80 + 7.5 + 20)
     assert np.allclose(np.bincount(drawn, minlength=3) / drawn.size, expected, atol=0.01)
     gen.manual_seed(3)
-    assert (kinds[list(epoch_sampler(kinds, 40000, 0.5, 4.0, gen))] == drawn).all()  # seeded
+    assert (kinds[list(epoch_sampler(weights, 40000, gen))] == drawn).all()  # seeded
+    turns = {"light": no_flags["light"], "turn": np.arange(100) % 10 == 0}  # 10 % of the frames
+    gen.manual_seed(3)
+    drawn_turns = turns["turn"][list(epoch_sampler(draw_weights(kinds, turns, turn_weight=4.0), 40000, gen))]
+    assert drawn_turns.mean() == pytest.approx(40 / 130, abs=0.01)
 
 
 def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path: Path) -> None:
@@ -250,15 +290,20 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
     out = tmp_path / "run"
     assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
                  "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet",
-                 "--wait-weight", "0.5", "--start-weight", "4"]) == 0
+                 "--wait-weight", "0.5", "--start-weight", "4", "--turn-weight", "3"]) == 0
     entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
     assert entry["wait_weight"] == 0.5 and entry["start_weight"] == 4.0
-    kinds = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"})).frame_kinds()
-    counts = np.bincount(kinds, minlength=3) * np.array([1.0, 0.5, 4.0])
-    assert counts[1] + counts[2] > 0  # the smoke drive starts from a standstill
-    expected = dict(zip(("moving", "waiting", "starting"), counts / counts.sum()))
+    assert entry["light_weight"] == 1.0 and entry["turn_weight"] == 3.0
+    train_set = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"}))
+    kinds, turn = train_set.frame_kinds(), train_set.frame_flags()["turn"]
+    weights = np.array([1.0, 0.5, 4.0])[kinds] * np.where(turn, 3.0, 1.0)
+    assert (kinds > 0).any()  # the smoke drive starts from a standstill
+    expected = {name: weights[kinds == code].sum() / weights.sum()
+                for code, name in enumerate(("moving", "waiting", "starting"))}
     assert entry["kind_shares"] == pytest.approx(expected, abs=1e-4)
-    for flag, value in (("--start-weight", "0"), ("--wait-weight", "abc"), ("--start-weight", "inf")):
+    assert entry["flag_shares"]["turn"] == pytest.approx(weights[turn].sum() / weights.sum(), abs=1e-4)
+    for flag, value in (("--start-weight", "0"), ("--wait-weight", "abc"), ("--start-weight", "inf"),
+                        ("--light-weight", "-1"), ("--turn-weight", "1001")):
         bad = tmp_path / f"bad{flag}{value}"
         assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), flag, value]) == 2
         assert not bad.exists()
