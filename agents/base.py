@@ -128,6 +128,14 @@ class AutonomousAgent:
     def destroy(self) -> None:
         """Release resources; called once when the route ends."""
 
+    def fingerprint(self) -> str:
+        """A digest of what this agent drives with beyond its config file's bytes (the
+        resolved defaults, model weights), or ``""``. The harness stores it with a digest
+        of the config file in the results file, so ``--resume`` never continues a run
+        with a different network. Called once, on the agent the harness builds to check
+        the config."""
+        return ""
+
     def set_global_plan(
         self,
         global_plan_gps: list[tuple[dict[str, float], RoadOption]],

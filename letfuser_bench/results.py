@@ -106,6 +106,9 @@ class RunIdentity:
     """Scoring rule-set name (``scoring.rules``)."""
     sensor_track: str = "lb1"
     """Sensor-limit track name (``sensor_limits``)."""
+    agent_fingerprint: str = ""
+    """sha256 over the agent config file's bytes and the agent's own fingerprint (its
+    resolved settings and weights; ``run.agent_fingerprint``); empty in files written before it."""
 
     def to_json(self) -> dict[str, Any]:
         """The identity as a JSON object."""
@@ -131,7 +134,14 @@ class RunIdentity:
         out = []
         for f in fields(self):
             a, b = getattr(self, f.name), getattr(other, f.name)
-            if a != b:
+            if a == b:
+                continue
+            if f.name == "agent_fingerprint":
+                out.append("agent_fingerprint: the file records no digest of the agent's config and weights "
+                           "(written by an older version)" if not a else
+                           f"agent_fingerprint: the agent's config or weights differ (file has {a[:12]}…, "
+                           f"this run has {b[:12]}…)")
+            else:
                 out.append(f"{f.name}: file has {a!r}, this run has {b!r}")
         return out
 

@@ -104,9 +104,13 @@ def main(argv: list[str] | None = None) -> int:
 def _preflight_child(cls: type, config: str, conn) -> None:
     from agents.base import AgentInputError
 
-    message = ""
+    message, fingerprint = "", ""
     try:
         agent = cls(config)
+        try:
+            fingerprint = str(agent.fingerprint()) if hasattr(agent, "fingerprint") else ""
+        except Exception:  # noqa: BLE001 - agent code: the run goes on without it
+            fingerprint = ""
         try:
             agent.destroy()
         except Exception:  # noqa: BLE001 - agent code
@@ -115,13 +119,14 @@ def _preflight_child(cls: type, config: str, conn) -> None:
         message = str(e)
     except Exception:  # noqa: BLE001 - agent code: recorded per route as the leaderboard does
         pass
-    conn.send(message)
+    conn.send((message, fingerprint))
     conn.close()
 
 
-def _preflight(cls: type, config: str, name: str) -> None:
+def _preflight(cls: type, config: str, name: str) -> str:
     """Build the agent once before anything is written: a bad config or weights file is the
-    user's input (exit 2); any other setup fault is left for the routes to record.
+    user's input (exit 2); any other setup fault is left for the routes to record. Returns
+    the agent's :meth:`~agents.base.AutonomousAgent.fingerprint` (``""`` if it has none).
 
     It runs in a forked child so that this process never starts torch's OpenMP threads,
     which a later fork of the route workers would inherit in a broken state (a hang).
@@ -134,12 +139,23 @@ def _preflight(cls: type, config: str, name: str) -> None:
     child.start()
     sender.close()
     try:
-        message = receiver.recv() if receiver.poll(300) else ""
+        message, fingerprint = receiver.recv() if receiver.poll(300) else ("", "")
     except EOFError:  # the child died: the routes will record whatever kills the agent
-        message = ""
+        message, fingerprint = "", ""
     child.join(30)
     if message:
         raise BadInput(f"--agent {name}: {message}")
+    return fingerprint
+
+
+def agent_fingerprint(config: str, fingerprint: str) -> str:
+    """sha256 over the agent config file's bytes (none: empty) and the agent's own
+    fingerprint: what :attr:`RunIdentity.agent_fingerprint` stores."""
+    import hashlib
+
+    digest = hashlib.sha256(Path(config).read_bytes() if config else b"")
+    digest.update(b"\0" + fingerprint.encode())
+    return digest.hexdigest()
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -180,7 +196,7 @@ def _run(args: argparse.Namespace) -> int:
     if results_path.exists() and not args.resume and not args.overwrite:
         raise BadInput(f"--results {results_path}: the file exists; pass --resume to continue it, "
                        f"--overwrite to replace it, or another --results path")
-    _preflight(resolved.cls, args.agent_config, args.agent)  # after the cheap checks: it builds the agent
+    fingerprint = _preflight(resolved.cls, args.agent_config, args.agent)  # after the cheap checks: it builds the agent
     try:
         results_path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as e:
@@ -189,6 +205,7 @@ def _run(args: argparse.Namespace) -> int:
         route_set=set_name + (f"[{args.routes_subset}]" if args.routes_subset else ""),
         route_file_sha256=file_sha256(route_file), scenario=args.scenario, agent=resolved.spec,
         agent_config=args.agent_config, seed=seed, repetitions=reps, sensor_track=track,
+        agent_fingerprint=agent_fingerprint(args.agent_config, fingerprint),
     )
     jobs_all = []
     from letfuser_bench.evaluator import RouteJob

@@ -20,6 +20,7 @@ weights :class:`agents.letfuser.weights.WeightsError`; both name the file.
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 from dataclasses import fields, replace
@@ -228,6 +229,19 @@ class LeTFuserAgent(AutonomousAgent):
             if self.creeping:
                 steer, throttle, brake = decision.pid_steer, c.throttle, 0.0
         return VehicleControl(steer=steer, throttle=throttle, brake=brake)
+
+    def fingerprint(self) -> str:
+        """sha256 of the resolved settings (defaults filled in), with the weights file's path
+        replaced by the sha256 of its bytes: two agents with the same fingerprint drive
+        the same network with the same rules, wherever their files lie."""
+        settings = dict(self.settings)
+        if settings["weights"] is not None:
+            digest = hashlib.sha256()
+            with open(settings["weights"], "rb") as fd:
+                for chunk in iter(lambda: fd.read(1 << 20), b""):
+                    digest.update(chunk)
+            settings["weights"] = "sha256:" + digest.hexdigest()
+        return hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()
 
     def destroy(self) -> None:
         self.last_outputs = None

@@ -154,6 +154,21 @@ def test_resume_refuses_another_run(tmp_path):
     assert path.read_bytes() == before  # refused without touching the file
 
 
+def test_resume_refuses_other_agent_weights_and_files_without_a_fingerprint(tmp_path):
+    made = RunIdentity(**{**IDENTITY.to_json(), "agent_fingerprint": "a1" * 32})
+    path = tmp_path / "r.json"
+    ResultsFile.create(path, made, total_routes=3).add_record(rec(0))
+    assert ResultsFile.open(path, made, 3, resume=True).resumed
+    with pytest.raises(ResultsMismatchError, match="the agent's config or weights differ .file has a1a1"):
+        ResultsFile.open(path, RunIdentity(**{**made.to_json(), "agent_fingerprint": "b2" * 32}), 3, resume=True)
+    old = tmp_path / "old.json"  # written before the field existed
+    data = json.loads(path.read_text())
+    del data[META_KEY]["identity"]["agent_fingerprint"]
+    old.write_text(json.dumps(data))
+    with pytest.raises(ResultsMismatchError, match="records no digest of the agent's config and weights"):
+        ResultsFile.open(old, made, 3, resume=True)
+
+
 def test_resume_refuses_foreign_or_broken_files(tmp_path):
     leaderboard_file = tmp_path / "lb.json"
     leaderboard_file.write_text(json.dumps({"_checkpoint": {"global_record": {}, "progress": [1, 2], "records": []}}))

@@ -134,6 +134,52 @@ def test_crashing_plugin_outside_the_repository(tmp_path: Path) -> None:
     assert data["entry_status"] == "Finished with agent errors"
 
 
+def test_resume_refuses_a_file_made_with_other_weights_or_config(tmp_path: Path) -> None:
+    """The run identity holds a digest of the agent config's bytes and of the agent's own
+    fingerprint (here: the bytes of the file its config names), so a results file is never
+    continued with another network; the refused file stays as it was."""
+    plugin = tmp_path / "weighted.py"
+    plugin.write_text(textwrap.dedent('''
+        import json
+        from pathlib import Path
+        from agents.base import AutonomousAgent, VehicleControl
+
+        class Weighted(AutonomousAgent):
+            def setup(self, path_to_conf_file):
+                self.weights = Path(path_to_conf_file).parent / json.loads(Path(path_to_conf_file).read_text())["weights"]
+
+            def sensors(self):
+                return [{"type": "sensor.speedometer", "id": "speed"}]
+
+            def run_step(self, input_data, timestamp):
+                return VehicleControl(brake=1.0)
+
+            def fingerprint(self):
+                return self.weights.read_text()
+    '''))
+    config, weights = tmp_path / "agent.json", tmp_path / "w.txt"
+    config.write_text(json.dumps({"weights": "w.txt"}))
+    weights.write_text("network A")
+    out = tmp_path / "run.json"
+    args = ("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0", "--agent", f"{plugin}:Weighted",
+            "--agent-config", str(config), "--results", str(out))
+    assert _cli(*args).returncode == 0
+    stored = json.loads(out.read_text())["_letfuser_bench"]["identity"]["agent_fingerprint"]
+    assert len(stored) == 64
+    before = out.read_bytes()
+    weights.write_text("network B")
+    res = _cli(*args, "--resume")
+    assert res.returncode == 2 and "agent_fingerprint: the agent's config or weights differ" in res.stderr
+    assert out.read_bytes() == before
+    weights.write_text("network A")
+    config.write_text(json.dumps({"weights": "w.txt"}, indent=2))  # same meaning, other bytes: refused too
+    assert _cli(*args, "--resume").returncode == 2 and out.read_bytes() == before
+    config.write_text(json.dumps({"weights": "w.txt"}))
+    res = _cli(*args, "--resume")
+    assert res.returncode == 0, res.stderr
+    assert json.loads(out.read_text())["_checkpoint"]["records"] == json.loads(before)["_checkpoint"]["records"]
+
+
 def test_nan_control_is_recorded_as_an_agent_error(tmp_path: Path) -> None:
     plugin = tmp_path / "nan_agent.py"
     plugin.write_text(textwrap.dedent('''

@@ -174,6 +174,23 @@ def test_config_errors(tmp_path: Path) -> None:
         LeTFuserAgent(write_config(tmp_path, model_options={"speed_input": "false"}))
 
 
+def test_fingerprint_follows_the_weights_bytes_and_settings_not_the_paths(tmp_path: Path) -> None:
+    torch.manual_seed(5)
+    save_weights(build_model("lite"), tmp_path / "a" / "net.safetensors")
+    (tmp_path / "b").mkdir()
+    (tmp_path / "b" / "net.safetensors").write_bytes((tmp_path / "a" / "net.safetensors").read_bytes())
+    one = LeTFuserAgent(write_config(tmp_path / "a", weights="net.safetensors", allow_random_init=False))
+    two = LeTFuserAgent(write_config(tmp_path / "b", weights="net.safetensors", allow_random_init=False))
+    assert one.fingerprint() == two.fingerprint() and len(one.fingerprint()) == 64
+    torch.manual_seed(6)
+    save_weights(build_model("lite"), tmp_path / "b" / "net.safetensors")  # same path, another network
+    other = LeTFuserAgent(write_config(tmp_path / "b", weights="net.safetensors", allow_random_init=False))
+    assert other.fingerprint() != one.fingerprint()
+    mode = LeTFuserAgent(write_config(tmp_path / "a", weights="net.safetensors", allow_random_init=False,
+                                      control_mode="pid_only"))
+    assert mode.fingerprint() != one.fingerprint()
+
+
 def test_weights_for_another_config(tmp_path: Path) -> None:
     save_weights(build_model("lite", no_side_sdc=True), tmp_path / "other.safetensors")
     with pytest.raises(WeightsError, match="side_maps"):
