@@ -149,11 +149,11 @@ def _preflight(cls: type, config: str, name: str) -> str:
 
 
 def agent_fingerprint(config: str, fingerprint: str) -> str:
-    """sha256 over the agent config file's bytes (none: empty) and the agent's own
-    fingerprint: what :attr:`RunIdentity.agent_fingerprint` stores."""
+    """sha256 over the agent config file's bytes (no file, e.g. a folder or none: empty) and
+    the agent's own fingerprint: what :attr:`RunIdentity.agent_fingerprint` stores."""
     import hashlib
 
-    digest = hashlib.sha256(Path(config).read_bytes() if config else b"")
+    digest = hashlib.sha256(Path(config).read_bytes() if config and Path(config).is_file() else b"")
     digest.update(b"\0" + fingerprint.encode())
     return digest.hexdigest()
 
