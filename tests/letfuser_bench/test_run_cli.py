@@ -277,6 +277,11 @@ def test_default_agent_is_the_shipped_letfuser_and_drives_a_smoke_route(tmp_path
     data = json.loads(out.read_text())
     assert data["entry_status"] in ("Finished", "Finished with agent errors")  # a timeout counts as the latter
     assert data["_letfuser_bench"]["identity"]["agent"] == "agents.letfuser:LeTFuserAgent"
+    from agents.letfuser import LeTFuserAgent
+    from letfuser_bench.run import agent_fingerprint
+
+    # no --agent-config: the identity still pins the shipped weights, through the agent's fingerprint
+    assert data["_letfuser_bench"]["identity"]["agent_fingerprint"] == agent_fingerprint("", LeTFuserAgent("").fingerprint())
     rec = data["_checkpoint"]["records"][0]
     assert rec["status"] not in ("Failed - Agent couldn't be set up", "Failed - Agent crashed",
                                  "Failed - Simulation crashed"), rec
