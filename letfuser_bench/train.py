@@ -188,10 +188,11 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
 
     ``light_weight`` and ``turn_weight`` (both 1 in the paper) multiply the draw weight of
     the frames :meth:`LeTFuserDataset.frame_flags` marks: the expert stopping for a red
-    light (about 12 % of the frames, nearly all standing; without the speed input the
+    light (about 13 % of the frames, nearly all standing; without the speed input the
     network must see the light to keep standing) and the expert turning by 15° or more
     within the label horizon (about 4 %; the network under-steers in bends). The log
-    records the expected share of each flag in the draw.
+    records the expected share of each flag in the draw. One trial (2 and 4 for four
+    epochs from the shipped checkpoint) drove worse closed loop; see the README.
     """
     import torch
     from torch.utils.data import DataLoader, Subset
