@@ -139,8 +139,8 @@ class RunIdentity:
             if f.name == "agent_fingerprint":
                 out.append("agent_fingerprint: the file records no digest of the agent's config and weights "
                            "(written by an older version)" if not a else
-                           f"agent_fingerprint: the agent's config or weights differ (file has {a[:12]}…, "
-                           f"this run has {b[:12]}…)")
+                           f"agent_fingerprint: the agent's config or weights differ (file has {str(a)[:12]}…, "
+                           f"this run has {str(b)[:12]}…)")
             else:
                 out.append(f"{f.name}: file has {a!r}, this run has {b!r}")
         return out

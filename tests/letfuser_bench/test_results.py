@@ -167,6 +167,10 @@ def test_resume_refuses_other_agent_weights_and_files_without_a_fingerprint(tmp_
     old.write_text(json.dumps(data))
     with pytest.raises(ResultsMismatchError, match="records no digest of the agent's config and weights"):
         ResultsFile.open(old, made, 3, resume=True)
+    data[META_KEY]["identity"]["agent_fingerprint"] = 5  # hand-edited: still one clear line, no traceback
+    old.write_text(json.dumps(data))
+    with pytest.raises(ResultsMismatchError, match="config or weights differ .file has 5"):
+        ResultsFile.open(old, made, 3, resume=True)
 
 
 def test_resume_refuses_foreign_or_broken_files(tmp_path):
