@@ -5,6 +5,10 @@ Segmentation: BCE (mean) + (1 − Dice, smooth 1e-7) over the 23-class one-hot
 map; every other task: L1. ``total = Σ w_i L_i`` with initial w =
 [1, 1, 1, 1, 1, 1, 0, 1]; validation uses the unweighted sum.
 
+``light_loss="bce"`` (not the paper's) replaces the red light's L1 on the sigmoid
+by BCE on its logit: once the head saturates at a large negative logit, the sigmoid's
+slope (≈ e^logit) leaves the L1 almost no gradient, and the head never fires again.
+
 Weightings:
 
 * ``mgn`` — modified gradient normalisation **as coded** in the reference
@@ -27,11 +31,13 @@ from typing import Any
 import torch
 import torch.nn.functional as F
 
-__all__ = ["TASKS", "INITIAL_WEIGHTS", "task_losses", "TaskWeighting", "shared_parameters", "dice_loss",
+__all__ = ["TASKS", "INITIAL_WEIGHTS", "LIGHT_LOSSES", "task_losses", "TaskWeighting", "shared_parameters", "dice_loss",
            "segmentation_bce"]
 
 TASKS: tuple[str, ...] = ("seg", "wp", "steer", "throttle", "brake", "red_light", "stop_sign", "speed")
 INITIAL_WEIGHTS: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0)
+LIGHT_LOSSES: tuple[str, ...] = ("l1", "bce")
+"""Losses of the red-light head: L1 on the probability (the paper) or BCE on the logit."""
 _BACKBONE_TASKS = {"seg", "red_light", "speed"}  # gradients taken at the last CvT MLP weight
 
 
@@ -101,16 +107,28 @@ def segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 
     return per_sample.sum() / prob.numel() + dice
 
 
+def red_light_loss(out: dict[str, torch.Tensor], label: torch.Tensor, kind: str = "l1") -> torch.Tensor:
+    """The red-light head's loss: L1 on the probability (``"l1"``, the paper) or BCE on the
+    logit (``"bce"``, whose gradient ``sigmoid(logit) − label`` does not vanish when the head
+    saturates)."""
+    if kind == "l1":
+        return F.l1_loss(out["red_light"], label)
+    if kind == "bce":
+        return F.binary_cross_entropy_with_logits(out["red_light_logit"], label)
+    raise ValueError(f"unknown red-light loss {kind!r}; valid: {', '.join(LIGHT_LOSSES)}")
+
+
 def task_losses(out: dict[str, torch.Tensor], batch: dict[str, torch.Tensor],
-                twice_differentiable: bool = False) -> dict[str, torch.Tensor]:
-    """The eight task losses (unweighted) of one batch (see :func:`segmentation_loss`)."""
+                twice_differentiable: bool = False, light_loss: str = "l1") -> dict[str, torch.Tensor]:
+    """The eight task losses (unweighted) of one batch (see :func:`segmentation_loss` and
+    :func:`red_light_loss`)."""
     return {
         "seg": segmentation_loss(out["segmentation"], batch["semantics"], twice_differentiable=twice_differentiable),
         "wp": F.l1_loss(out["waypoints"], batch["waypoints"]),
         "steer": F.l1_loss(out["steer"], batch["steer"]),
         "throttle": F.l1_loss(out["throttle"], batch["throttle"]),
         "brake": F.l1_loss(out["brake"], batch["brake"]),
-        "red_light": F.l1_loss(out["red_light"], batch["red_light"]),
+        "red_light": red_light_loss(out, batch["red_light"], light_loss),
         "stop_sign": F.l1_loss(out["stop_sign"], batch["stop_sign"]),
         "speed": F.l1_loss(out["speed"], batch["speed_label"]),
     }

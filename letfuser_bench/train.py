@@ -3,7 +3,7 @@
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
         [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
-        [--light-weight L] [--turn-weight T]
+        [--light-weight L] [--turn-weight T] [--light-loss l1|bce] [--init WEIGHTS]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -154,7 +154,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
           quiet: bool = False, epoch_frames: int = 0, val_frames: int = 0, lr: float = TrainConfig.lr,
           speed_dropout: float = 0.0, wait_weight: float = 1.0, start_weight: float = 1.0,
           speed_input: bool = True, reset_best: bool = False, light_weight: float = 1.0,
-          turn_weight: float = 1.0) -> dict[str, Any]:
+          turn_weight: float = 1.0, light_loss: str = "l1", init: str | None = None) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -193,6 +193,14 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     within the label horizon (about 4 %; the network under-steers in bends). The log
     records the expected share of each flag in the draw. One trial (2 and 4 for four
     epochs from the shipped checkpoint) drove worse closed loop; see the README.
+
+    ``light_loss`` "bce" trains the red-light head with BCE on its logit instead of the
+    paper's L1 on its probability (:func:`letfuser_bench.losses.red_light_loss`), in
+    training and validation alike.
+
+    ``init`` starts from the network of a weights file (``best.safetensors``, or the shipped
+    one) with a fresh optimiser, task weights and epoch count: a fine-tuning run from a file
+    that has no ``last.pt``. The file must be made for the same config (and speed input).
     """
     import torch
     from torch.utils.data import DataLoader, Subset
@@ -200,8 +208,13 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
 
     from agents.letfuser import build_model, save_weights
     from letfuser_bench.dataset import LeTFuserDataset, route_folders
-    from letfuser_bench.losses import TASKS, TaskWeighting, task_losses
+    from letfuser_bench.losses import LIGHT_LOSSES, TASKS, TaskWeighting, task_losses
 
+    if light_loss not in LIGHT_LOSSES:
+        raise ValueError(f"--light-loss {light_loss!r}: valid are {', '.join(LIGHT_LOSSES)}")
+    if init and resume:
+        raise ValueError("--init and --resume exclude each other: --resume continues a run (its last.pt), "
+                         "--init starts a new one from a weights file")
     if reset_best and not resume:
         raise ValueError("--reset-best needs --resume CKPT (the checkpoint to start the new stage from)")
     if speed_input is False and speed_dropout > 0.0:
@@ -215,9 +228,16 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 f"input; {'drop' if trained_with else 'add'} --no-speed-input to continue it, or add "
                 f"--reset-best to start a new stage {'without' if not speed_input else 'with'} it")
     torch.manual_seed(seed)
+    model = build_model(config, speed_input=speed_input)
+    if init:
+        from agents.letfuser import WeightsError, load_weights
+
+        try:
+            load_weights(model, init)
+        except WeightsError as exc:
+            raise ValueError(f"--init: {exc}") from None
     rng = np.random.default_rng(seed)
     out_dir = Path(out)
-    out_dir.mkdir(parents=True, exist_ok=True)
     train_folders = route_folders(data, exclude={"town05"})
     val_folders = route_folders(data, towns={"town05"})
     if not train_folders:
@@ -241,7 +261,6 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,
                               drop_last=per_epoch > batch_size)
     val_loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, num_workers=workers)
-    model = build_model(config, speed_input=speed_input)
     opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=TrainConfig.weight_decay)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=TrainConfig.plateau_factor,
                                                        patience=TrainConfig.plateau_patience, min_lr=TrainConfig.min_lr)
@@ -259,6 +278,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
             sched.best, sched.num_bad_epochs, sched.cooldown_counter = sched.mode_worse, 0, 0
         if "rng" in ckpt:  # dropout and drop-path draws continue as if never interrupted
             torch.set_rng_state(ckpt["rng"])
+    out_dir.mkdir(parents=True, exist_ok=True)  # only once every input has been checked
     log_path = out_dir / "log.jsonl"
     entry: dict[str, Any] = {}
     for epoch in range(start_epoch, epochs):
@@ -273,7 +293,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 hide = torch.rand(batch["speed"].shape[0]) < speed_dropout
                 batch["speed"] = batch["speed"].masked_fill(hide[:, None], 0.0)
             out_ = _forward(model, batch)
-            losses = task_losses(out_, batch, twice_differentiable=weighting == "mgn" and b == n_batches - 1)
+            losses = task_losses(out_, batch, twice_differentiable=weighting == "mgn" and b == n_batches - 1,
+                                 light_loss=light_loss)
             total = mtl.total(losses)
             opt.zero_grad()
             total.backward(retain_graph=weighting != "none")
@@ -283,7 +304,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 sums[t] += float(losses[t].detach())
             bar.set_postfix_str(f"loss {float(total.detach()):.3f}")
         train_losses = {t: v / max(n_batches, 1) for t, v in sums.items()}
-        val_losses, metrics = evaluate(model, val_loader)
+        val_losses, metrics = evaluate(model, val_loader, light_loss)
         val_total = sum(val_losses.values())
         sched.step(val_total)
         improved = val_total < best - 1e-9
@@ -300,7 +321,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
                  "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares,
                  "light_weight": light_weight, "turn_weight": turn_weight, "flag_shares": flag_shares,
-                 "speed_input": speed_input}
+                 "speed_input": speed_input, "light_loss": light_loss, "init": init}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
@@ -317,8 +338,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     return entry
 
 
-def evaluate(model, loader) -> tuple[dict[str, float], dict[str, float]]:
-    """Mean task losses and the Table 3 metrics on a loader."""
+def evaluate(model, loader, light_loss: str = "l1") -> tuple[dict[str, float], dict[str, float]]:
+    """Mean task losses (the red light's by ``light_loss``) and the Table 3 metrics on a loader."""
     import torch
 
     from letfuser_bench.losses import TASKS, task_losses
@@ -330,7 +351,7 @@ def evaluate(model, loader) -> tuple[dict[str, float], dict[str, float]]:
     with torch.inference_mode():
         for batch in loader:
             o = _forward(model, batch)
-            for t, v in task_losses(o, batch).items():
+            for t, v in task_losses(o, batch, light_loss=light_loss).items():
                 sums[t] += float(v)
             for k, v in task_metrics(o, batch).items():
                 msum[k] = msum.get(k, 0.0) + v
@@ -412,6 +433,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--turn-weight", default="1",
                     help="draw-weight factor in (0, 1000] of frames where the expert turns by 15 deg or more "
                          "within the label horizon (paper: 1)")
+    ap.add_argument("--light-loss", default="l1",
+                    help="loss of the red-light head: l1 on its probability (paper) or bce on its logit")
+    ap.add_argument("--init", default=None,
+                    help="start from this weights file (.safetensors) with a fresh optimiser (fine-tuning)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
     ap.add_argument("--threads", default="0", help="torch threads (0 = default)")
     ap.add_argument("--quiet", action="store_true")
@@ -448,6 +473,9 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"--data {args.data}: no such folder")
         if args.resume and not Path(args.resume).is_file():
             raise ValueError(f"--resume {args.resume}: no such checkpoint")
+        if args.init and not Path(args.init).is_file():
+            raise ValueError(f"--init {args.init}: no such weights file (give a .safetensors written by train, "
+                             f"e.g. RUN/best.safetensors)")
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -461,7 +489,7 @@ def main(argv: list[str] | None = None) -> int:
                       speed_dropout=speed_dropout, wait_weight=kind_weights["--wait-weight"],
                       start_weight=kind_weights["--start-weight"], speed_input=not args.no_speed_input,
                       reset_best=args.reset_best, light_weight=kind_weights["--light-weight"],
-                      turn_weight=kind_weights["--turn-weight"])
+                      turn_weight=kind_weights["--turn-weight"], light_loss=args.light_loss, init=args.init)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

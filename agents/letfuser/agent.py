@@ -11,6 +11,7 @@ Config file (JSON)::
       "control_mode": "one_of",        # one_of | both_must | pid_only | mlp_only
       "controller": {},                # ControllerConfig overrides
       "creep": null,                   # null: off (the paper); {} or CreepConfig overrides: on
+      "red_light_stop": null,          # null: off (the paper); p in (0, 1): brake while red_light >= p
       "num_threads": null,             # torch intra-op threads (null: leave as is)
       "tune_allocator": true           # keep freed memory in the process (faster on CPU)
     }
@@ -58,7 +59,7 @@ class AgentConfigError(AgentInputError):
 
 _KEYS = {
     "model", "model_options", "weights", "allow_random_init", "seed", "control_mode", "controller",
-    "num_threads", "tune_allocator", "creep",
+    "num_threads", "tune_allocator", "creep", "red_light_stop",
 }
 
 
@@ -84,9 +85,13 @@ def load_agent_settings(path: str | Path) -> dict[str, Any]:
     settings = {
         "model": "lite", "model_options": {}, "weights": None, "allow_random_init": False, "seed": 0,
         "control_mode": "one_of", "controller": {}, "num_threads": None, "tune_allocator": True,
-        "creep": None,
+        "creep": None, "red_light_stop": None,
     }
     settings.update(data)
+    stop = settings["red_light_stop"]
+    if stop is not None and (isinstance(stop, bool) or not isinstance(stop, (int, float)) or not 0.0 < stop < 1.0):
+        raise AgentConfigError(str(p), f'"red_light_stop" {stop!r}: give null (off, the paper) or a probability '
+                                       f'in (0, 1) of the red-light head above which the car brakes')
     if settings["control_mode"] not in CONTROL_MODES:
         raise AgentConfigError(str(p), f"control_mode {settings['control_mode']!r} not in {list(CONTROL_MODES)}")
     if settings["weights"] is None and not settings["allow_random_init"]:
@@ -106,8 +111,10 @@ class LeTFuserAgent(AutonomousAgent):
     strip, finds the target point and command from the route, runs the
     network under ``torch.inference_mode()`` and combines its PID and MLP
     controls (``control_mode``). With ``"creep"`` set, a :class:`StuckCreeper`
-    may override that control (``creeping`` is then true); ``last_decision``
-    keeps the controller's own decision either way.
+    may override that control (``creeping`` is then true). With ``"red_light_stop"``
+    p set, a red-light probability ≥ p from the network's head brakes fully
+    (``red_light_stopped`` is then true; the paper's controller ignores the head), over
+    the creep too. ``last_decision`` keeps the controller's own decision either way.
     """
 
     def setup(self, path_to_conf_file: str) -> None:
@@ -163,6 +170,7 @@ class LeTFuserAgent(AutonomousAgent):
             except (TypeError, ValueError) as exc:
                 raise AgentConfigError(self.config_path, str(exc)) from None
         self.creeping = False
+        self.red_light_stopped = False
         self._planner: RoutePlanner | None = None
         self.step = -1
         self.last_decision: ControlDecision | None = None
@@ -228,6 +236,10 @@ class LeTFuserAgent(AutonomousAgent):
             self.creeping = self.creeper.update(float(timestamp), speed, blocked)
             if self.creeping:
                 steer, throttle, brake = decision.pid_steer, c.throttle, 0.0
+        stop = self.settings["red_light_stop"]
+        self.red_light_stopped = stop is not None and float(out["red_light"][0]) >= stop
+        if self.red_light_stopped:
+            throttle, brake = 0.0, 1.0
         return VehicleControl(steer=steer, throttle=throttle, brake=brake)
 
     def fingerprint(self) -> str:

@@ -24,7 +24,7 @@ from .sdc import SemanticDepthCloud
 OUTPUT_KEYS = (
     "segmentation", "sdc", "waypoints", "steer", "throttle", "brake", "red_light", "stop_sign", "speed",
 )
-"""Keys of the forward's output dict (plus ``control_raw``)."""
+"""Keys of the forward's output dict (plus ``control_raw`` and ``red_light_logit``)."""
 
 
 def _up(x: torch.Tensor, factor: int = 2) -> torch.Tensor:
@@ -46,7 +46,8 @@ class LeTFuser(nn.Module):
     Returns a dict: ``segmentation`` ``(B, 23, 160, 768)`` sigmoid scores;
     ``sdc`` ``(B, 23, 160, 768)`` 0/1; ``waypoints`` ``(B, 3, 2)`` [m] (same
     frame as the target point, 0.5 s apart); ``steer`` [−1, 1], ``throttle``
-    [0, max_throttle], ``brake`` [0, 1], ``red_light`` [0, 1] (probability),
+    [0, max_throttle], ``brake`` [0, 1], ``red_light`` [0, 1] (probability;
+    ``red_light_logit`` is its pre-sigmoid score),
     ``stop_sign`` (zeros, as coded), ``speed`` [m/s], each ``(B,)``; and
     ``control_raw`` ``(B, 3)``, the unbounded control vector in [0, ∞) as the
     code computes it (``steer = 2c₀ − 1``, ``throttle = 0.75·c₁``, ``brake = c₂``).
@@ -190,7 +191,8 @@ class LeTFuser(nn.Module):
         sdc = self.semantic_cloud.from_scores(depth, segmentation)
         sc = self.SC_encoder(sdc)[-1]
         f3 = feats[2]
-        red_light = self.tls_predictor(f3)[:, 0]
+        red_light_logit = self.tls_predictor[:-1](f3)[:, 0]  # before the sigmoid: for a loss on the logit
+        red_light = torch.sigmoid(red_light_logit)
         tls_bias = self.tls_biasing_bypass(f3)
         speed_pred = self.speed_head(token)[:, 0]
         one_hot = F.one_hot(command.long(), N_COMMANDS).to(tp.dtype)
@@ -210,6 +212,7 @@ class LeTFuser(nn.Module):
             "sdc": sdc,
             "waypoints": torch.stack(wps, dim=1),
             "red_light": red_light,
+            "red_light_logit": red_light_logit,
             "stop_sign": torch.zeros_like(red_light),
             "speed": speed_pred,
         }

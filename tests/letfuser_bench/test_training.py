@@ -371,3 +371,59 @@ def test_a_non_numeric_flag_is_named(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert main(["--data", str(tmp_path), "--out", str(out), flag, value]) == 2
     message = capsys.readouterr().err
     assert message.startswith(f"error: {flag} ") and "give a" in message and not out.exists()
+
+
+def test_bce_light_loss_revives_a_saturated_red_light_head() -> None:
+    """At a logit of -11 the paper's L1 on the sigmoid passes ~1e-5 of gradient; BCE on the logit passes
+    sigmoid(logit) - label, about -1 on a red-light frame, and the same value as the L1 on the loss side."""
+    from letfuser_bench.losses import red_light_loss
+
+    label = torch.tensor([1.0, 0.0])
+    grads = {}
+    for kind in ("l1", "bce"):
+        logit = torch.tensor([-11.0, -11.0], requires_grad=True)
+        loss = red_light_loss({"red_light": torch.sigmoid(logit), "red_light_logit": logit}, label, kind)
+        loss.backward()
+        grads[kind] = logit.grad.clone()
+    assert grads["l1"].abs().max() < 1e-4
+    assert grads["bce"][0] == pytest.approx(-0.5, abs=1e-4)  # mean over 2: (sigmoid(-11) - 1) / 2
+    assert grads["bce"][1] == pytest.approx(0.0, abs=1e-4)
+    with pytest.raises(ValueError, match="valid: l1, bce"):
+        red_light_loss({"red_light": label, "red_light_logit": label}, label, "mse")
+
+
+def test_train_cli_bce_light_loss_and_init_from_a_weights_file(tiny_set: Path, tmp_path: Path,
+                                                               capsys: pytest.CaptureFixture) -> None:
+    from agents.letfuser import build_model
+    from agents.letfuser.weights import load_weights
+    from letfuser_bench.train import main
+
+    first, tuned = tmp_path / "first", tmp_path / "tuned"
+    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "4", "--val-frames", "2",
+              "--batch-size", "2", "--quiet", "--no-speed-input"]
+    assert main(common + ["--out", str(first), "--epochs", "1"]) == 0
+    start = dict(load_weights(build_model("lite", speed_input=False), first / "best.safetensors").named_parameters())
+    # --init with --epochs 1 and a tiny lr: epoch 1 of a new run whose network starts from the file's
+    assert main(common + ["--out", str(tuned), "--epochs", "1", "--lr", "1e-9", "--light-loss", "bce",
+                          "--init", str(first / "best.safetensors")]) == 0
+    entry = json.loads((tuned / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["epoch"] == 1 and entry["light_loss"] == "bce" and entry["init"] == str(first / "best.safetensors")
+    after = load_weights(build_model("lite", speed_input=False), tuned / "best.safetensors")
+    tuned_params = dict(after.named_parameters())
+    drift = max(float((tuned_params[k] - v).detach().abs().max()) for k, v in start.items())
+    assert drift < 1e-5  # started from the file's parameters, not from a fresh initialisation
+    fresh = dict(build_model("lite", speed_input=False).named_parameters())
+    assert max(float((fresh[k] - v).detach().abs().max()) for k, v in start.items()) > 1e-2
+    # the validation loss is the BCE one: it differs from the L1 run's on the same network
+    first_entry = json.loads((first / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["val"]["red_light"] != pytest.approx(first_entry["val"]["red_light"], rel=1e-3)
+    for extra, problem in ((["--init", str(first / "best.safetensors")], "speed_input"),  # a file of another variant
+                           (["--init", str(first / "best.safetensors"), "--no-speed-input", "--resume",
+                             str(first / "last.pt")], "exclude each other"),
+                           (["--init", str(tmp_path / "none.safetensors"), "--no-speed-input"], "no such weights file"),
+                           (["--light-loss", "mse", "--no-speed-input"], "valid are l1, bce")):
+        bad = tmp_path / "bad"
+        args = ["--config", "lite", "--data", str(tiny_set), "--out", str(bad), "--quiet", "--epochs", "1"] + extra
+        assert main(args) == 2
+        assert problem in capsys.readouterr().err
+        assert not bad.exists()

@@ -12,7 +12,7 @@ from agents.letfuser.model import OUTPUT_KEYS
 SHAPES = {
     "segmentation": (2, 23, 160, 768), "sdc": (2, 23, 160, 768), "waypoints": (2, 3, 2),
     "steer": (2,), "throttle": (2,), "brake": (2,), "red_light": (2,), "stop_sign": (2,), "speed": (2,),
-    "control_raw": (2, 3),
+    "control_raw": (2, 3), "red_light_logit": (2,),
 }
 
 
@@ -37,6 +37,7 @@ def test_output_ranges(lite_outputs: dict[str, torch.Tensor]) -> None:
     assert o["throttle"].min() >= 0.0 and o["throttle"].max() <= 0.75
     assert torch.equal(o["stop_sign"], torch.zeros(2))
     assert (o["control_raw"] >= 0).all()  # ReLU + sigmoid as coded
+    assert torch.allclose(torch.sigmoid(o["red_light_logit"]), o["red_light"])
 
 
 def test_sdc_uses_the_predicted_classes(
