@@ -3,7 +3,7 @@
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
         [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
-        [--light-weight L] [--turn-weight T] [--light-loss l1|bce] [--init WEIGHTS]
+        [--light-weight L] [--turn-weight T] [--light-loss l1|bce] [--tls-pool avg|max] [--init WEIGHTS]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -149,12 +149,32 @@ def _load_checkpoint(path: str) -> dict[str, Any]:
     return ckpt
 
 
+def _init_from(model: Any, path: str) -> list[str]:
+    """Load a weights file's tensors into ``model`` (they must fit it exactly); returns the
+    config fields in which the file's network differs (fields without tensors)."""
+    from agents.letfuser.config import config_diff
+    from agents.letfuser.weights import WeightsError, read_weights
+
+    try:
+        tensors, file_cfg = read_weights(path)
+    except WeightsError as exc:
+        raise ValueError(f"--init: {exc}") from None
+    try:
+        model.load_state_dict(tensors, strict=True)
+    except RuntimeError as exc:
+        first = str(exc).strip().splitlines()[1:2] or [str(exc)[:200]]
+        raise ValueError(f"--init {path}: its tensors do not fit a {model.config.name!r} network ({first[0].strip()}); "
+                         f"give a weights file trained with the same --config") from None
+    return config_diff(file_cfg, model.config) if file_cfg is not None else []
+
+
 def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn", resume: str | None = None,
           batch_size: int = TrainConfig.batch_size, max_frames: int = 0, workers: int = 0, seed: int = 0,
           quiet: bool = False, epoch_frames: int = 0, val_frames: int = 0, lr: float = TrainConfig.lr,
           speed_dropout: float = 0.0, wait_weight: float = 1.0, start_weight: float = 1.0,
           speed_input: bool = True, reset_best: bool = False, light_weight: float = 1.0,
-          turn_weight: float = 1.0, light_loss: str = "l1", init: str | None = None) -> dict[str, Any]:
+          turn_weight: float = 1.0, light_loss: str = "l1", init: str | None = None,
+          tls_pool: str = "avg") -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -200,7 +220,12 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
 
     ``init`` starts from the network of a weights file (``best.safetensors``, or the shipped
     one) with a fresh optimiser, task weights and epoch count: a fine-tuning run from a file
-    that has no ``last.pt``. The file must be made for the same config (and speed input).
+    that has no ``last.pt``. Its tensors must fit the network being trained; config fields
+    that hold no tensors may differ (``speed_input``, ``tls_pool``), and the log lists them
+    (``init_changes``).
+
+    ``tls_pool`` "max" pools the red-light head's stage-3 tokens by their maximum instead of
+    the paper's average (:attr:`LeTFuserConfig.tls_pool`); the weights file records it.
     """
     import torch
     from torch.utils.data import DataLoader, Subset
@@ -212,6 +237,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
 
     if light_loss not in LIGHT_LOSSES:
         raise ValueError(f"--light-loss {light_loss!r}: valid are {', '.join(LIGHT_LOSSES)}")
+    if tls_pool not in ("avg", "max"):
+        raise ValueError(f"--tls-pool {tls_pool!r}: valid are avg, max")
     if init and resume:
         raise ValueError("--init and --resume exclude each other: --resume continues a run (its last.pt), "
                          "--init starts a new one from a weights file")
@@ -227,15 +254,12 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 f"--resume {resume}: the checkpoint was trained {'with' if trained_with else 'without'} the speed "
                 f"input; {'drop' if trained_with else 'add'} --no-speed-input to continue it, or add "
                 f"--reset-best to start a new stage {'without' if not speed_input else 'with'} it")
+        if str(ckpt.get("tls_pool", "avg")) != tls_pool:
+            raise ValueError(f"--resume {resume}: the checkpoint's red-light head pools by "
+                             f"{ckpt.get('tls_pool', 'avg')}; give --tls-pool {ckpt.get('tls_pool', 'avg')} to continue it")
     torch.manual_seed(seed)
-    model = build_model(config, speed_input=speed_input)
-    if init:
-        from agents.letfuser import WeightsError, load_weights
-
-        try:
-            load_weights(model, init)
-        except WeightsError as exc:
-            raise ValueError(f"--init: {exc}") from None
+    model = build_model(config, speed_input=speed_input, tls_pool=tls_pool)
+    init_changes = _init_from(model, init) if init else []
     rng = np.random.default_rng(seed)
     out_dir = Path(out)
     train_folders = route_folders(data, exclude={"town05"})
@@ -321,12 +345,14 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
                  "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares,
                  "light_weight": light_weight, "turn_weight": turn_weight, "flag_shares": flag_shares,
-                 "speed_input": speed_input, "light_loss": light_loss, "init": init}
+                 "speed_input": speed_input, "light_loss": light_loss, "init": init, "init_changes": init_changes,
+                 "tls_pool": tls_pool}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                     "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
-                    "since_best": since_best, "rng": torch.get_rng_state(), "speed_input": speed_input},
+                    "since_best": since_best, "rng": torch.get_rng_state(), "speed_input": speed_input,
+                    "tls_pool": tls_pool},
                    out_dir / "last.pt.tmp")
         os.replace(out_dir / "last.pt.tmp", out_dir / "last.pt")
         plot_curves(log_path, out_dir / "curves.png")
@@ -435,6 +461,8 @@ def main(argv: list[str] | None = None) -> int:
                          "within the label horizon (paper: 1)")
     ap.add_argument("--light-loss", default="l1",
                     help="loss of the red-light head: l1 on its probability (paper) or bce on its logit")
+    ap.add_argument("--tls-pool", default="avg",
+                    help="red-light head pooling of the stage-3 tokens: avg (paper) or max")
     ap.add_argument("--init", default=None,
                     help="start from this weights file (.safetensors) with a fresh optimiser (fine-tuning)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
@@ -489,7 +517,8 @@ def main(argv: list[str] | None = None) -> int:
                       speed_dropout=speed_dropout, wait_weight=kind_weights["--wait-weight"],
                       start_weight=kind_weights["--start-weight"], speed_input=not args.no_speed_input,
                       reset_best=args.reset_best, light_weight=kind_weights["--light-weight"],
-                      turn_weight=kind_weights["--turn-weight"], light_loss=args.light_loss, init=args.init)
+                      turn_weight=kind_weights["--turn-weight"], light_loss=args.light_loss, init=args.init,
+                      tls_pool=args.tls_pool)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -245,6 +245,12 @@ class LeTFuserConfig:
     the inertia of Codevilla et al., ICCV 2019); without it, the waypoints' spacing has
     to come from the scene. The speed head still predicts the speed from the image."""
 
+    tls_pool: str = "avg"
+    """How the red-light head pools the stage-3 tokens: ``"avg"`` (the paper's code) or
+    ``"max"`` (not the paper's). A red lamp covers about one of the 10×48 tokens, so an
+    average dilutes it about 480-fold; a max keeps the strongest token of each channel.
+    Parameter-free: both fit the same tensors."""
+
     normalize_0_255: bool = False
     """True reproduces the code's bug: ImageNet mean/std applied to 0–255 values.
     False (default) divides by 255 first."""
@@ -296,6 +302,8 @@ class LeTFuserConfig:
 
     def validate(self) -> None:
         """Raise ``ValueError`` if the sizes cannot fit together."""
+        if self.tls_pool not in ("avg", "max"):
+            raise ValueError(f"tls_pool {self.tls_pool!r}: valid are 'avg' (the paper), 'max'")
         if self.rgb_encoder == "cvt":
             if len(self.cvt_stages) != 3:
                 raise ValueError("CvT needs exactly 3 stages")

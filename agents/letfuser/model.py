@@ -78,7 +78,8 @@ class LeTFuser(nn.Module):
         self.conv1_ss_f = ConvBlock(dec[1] + d1, dec[2])
         self.conv0_ss_f = ConvBlock(dec[2] + cfg.down_channels, dec[3])
         self.final_ss_f = FinalBlock(dec[3], cfg.final_width, cfg.n_classes)
-        self.tls_predictor = nn.Sequential(nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(d3, 1), nn.Sigmoid())
+        tls_pool = nn.AdaptiveMaxPool2d(1) if cfg.tls_pool == "max" else nn.AdaptiveAvgPool2d(1)
+        self.tls_predictor = nn.Sequential(tls_pool, nn.Flatten(), nn.Linear(d3, 1), nn.Sigmoid())
         self.tls_biasing_bypass = nn.Sequential(
             nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(d3, hidden), nn.Sigmoid()
         )

@@ -395,7 +395,7 @@ def test_bce_light_loss_revives_a_saturated_red_light_head() -> None:
 def test_train_cli_bce_light_loss_and_init_from_a_weights_file(tiny_set: Path, tmp_path: Path,
                                                                capsys: pytest.CaptureFixture) -> None:
     from agents.letfuser import build_model
-    from agents.letfuser.weights import load_weights
+    from agents.letfuser.weights import load_weights, save_weights
     from letfuser_bench.train import main
 
     first, tuned = tmp_path / "first", tmp_path / "tuned"
@@ -417,7 +417,9 @@ def test_train_cli_bce_light_loss_and_init_from_a_weights_file(tiny_set: Path, t
     # the validation loss is the BCE one: it differs from the L1 run's on the same network
     first_entry = json.loads((first / "log.jsonl").read_text().splitlines()[-1])
     assert entry["val"]["red_light"] != pytest.approx(first_entry["val"]["red_light"], rel=1e-3)
-    for extra, problem in ((["--init", str(first / "best.safetensors")], "speed_input"),  # a file of another variant
+    other = tmp_path / "pid_only.safetensors"  # a network without the control branch: other tensors
+    save_weights(build_model("lite", no_control_branch=True), other)
+    for extra, problem in ((["--init", str(other), "--no-speed-input"], "tensors do not fit"),
                            (["--init", str(first / "best.safetensors"), "--no-speed-input", "--resume",
                              str(first / "last.pt")], "exclude each other"),
                            (["--init", str(tmp_path / "none.safetensors"), "--no-speed-input"], "no such weights file"),
@@ -427,3 +429,35 @@ def test_train_cli_bce_light_loss_and_init_from_a_weights_file(tiny_set: Path, t
         assert main(args) == 2
         assert problem in capsys.readouterr().err
         assert not bad.exists()
+
+
+def test_max_pooled_red_light_head_fine_tunes_from_an_average_pooled_file(tiny_set: Path, tmp_path: Path,
+                                                                         capsys: pytest.CaptureFixture) -> None:
+    """--tls-pool max builds the head on the strongest stage-3 token; the file records it, --init accepts a
+    file of the paper's average-pooled head (same tensors) and logs the change, and --resume keeps it."""
+    from agents.letfuser import build_model
+    from agents.letfuser.weights import read_weights_config
+    from letfuser_bench.train import main
+
+    first, tuned = tmp_path / "first", tmp_path / "tuned"
+    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "2", "--val-frames", "2",
+              "--batch-size", "2", "--quiet", "--no-speed-input"]
+    assert main(common + ["--out", str(first), "--epochs", "1"]) == 0
+    assert main(common + ["--out", str(tuned), "--epochs", "1", "--tls-pool", "max", "--light-loss", "bce",
+                          "--init", str(first / "best.safetensors")]) == 0
+    entry = json.loads((tuned / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["tls_pool"] == "max" and entry["init_changes"] == ["tls_pool: 'avg' != 'max'"]
+    assert read_weights_config(tuned / "best.safetensors").tls_pool == "max"
+    lines = (tuned / "log.jsonl").read_text()
+    assert main(common + ["--out", str(tuned), "--epochs", "2", "--resume", str(tuned / "last.pt")]) == 2
+    assert "--tls-pool max" in capsys.readouterr().err and (tuned / "log.jsonl").read_text() == lines
+    assert main(common + ["--out", str(tmp_path / "bad"), "--tls-pool", "median"]) == 2
+    assert "valid are avg, max" in capsys.readouterr().err and not (tmp_path / "bad").exists()
+    # the max head answers to one bright token that an average dilutes 480-fold
+    avg, mx = build_model("lite"), build_model("lite", tls_pool="max")
+    f3 = torch.zeros(1, avg.config.rgb_dims[2], 10, 48)
+    f3[0, :, 4, 20] = 48.0
+    assert float(avg.tls_predictor[0](f3).max()) == pytest.approx(0.1)
+    assert float(mx.tls_predictor[0](f3).max()) == pytest.approx(48.0)
+    with pytest.raises(ValueError, match="tls_pool"):
+        build_model("lite", tls_pool="median")
