@@ -31,8 +31,8 @@ from typing import Any
 import torch
 import torch.nn.functional as F
 
-__all__ = ["TASKS", "INITIAL_WEIGHTS", "LIGHT_LOSSES", "task_losses", "TaskWeighting", "shared_parameters", "dice_loss",
-           "segmentation_bce"]
+__all__ = ["TASKS", "INITIAL_WEIGHTS", "LIGHT_LOSSES", "task_losses", "red_light_loss", "TaskWeighting",
+           "shared_parameters", "dice_loss", "segmentation_bce"]
 
 TASKS: tuple[str, ...] = ("seg", "wp", "steer", "throttle", "brake", "red_light", "stop_sign", "speed")
 INITIAL_WEIGHTS: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0)

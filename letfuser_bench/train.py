@@ -254,9 +254,10 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 f"--resume {resume}: the checkpoint was trained {'with' if trained_with else 'without'} the speed "
                 f"input; {'drop' if trained_with else 'add'} --no-speed-input to continue it, or add "
                 f"--reset-best to start a new stage {'without' if not speed_input else 'with'} it")
-        if str(ckpt.get("tls_pool", "avg")) != tls_pool:
-            raise ValueError(f"--resume {resume}: the checkpoint's red-light head pools by "
-                             f"{ckpt.get('tls_pool', 'avg')}; give --tls-pool {ckpt.get('tls_pool', 'avg')} to continue it")
+        trained_pool = str(ckpt.get("tls_pool", "avg"))  # checkpoints before the field all pool by avg
+        if trained_pool != tls_pool:
+            raise ValueError(f"--resume {resume}: the checkpoint's red-light head pools by {trained_pool}; "
+                             f"give --tls-pool {trained_pool} to continue it")
     torch.manual_seed(seed)
     model = build_model(config, speed_input=speed_input, tls_pool=tls_pool)
     init_changes = _init_from(model, init) if init else []
