@@ -38,7 +38,8 @@ class RouteJob:
     """Everything needed to run one route (picklable, for worker processes).
 
     Attributes:
-        index: record index (route position × repetitions + repetition).
+        index: record index in this run's results file (n × repetitions + repetition for the
+            n-th route run).
         route: the planned route.
         agent_spec: canonical agent spec (resolved again in workers).
         agent_config: path handed to the agent's constructor.
@@ -47,6 +48,10 @@ class RouteJob:
         ruleset, sensor_track: rule-set and sensor-track names.
         agent_timeout: seconds one ``run_step`` may take [s].
         record_dir: folder for an MP4 of the composite view, or None.
+        seed_index: the record index this route run has in a run of the whole route file
+            (position × repetitions + repetition); it keys the route's seed, so that a
+            ``--routes-subset`` run drives each route in the traffic of the full run.
+            None: ``index`` (the whole file is run).
     """
 
     index: int
@@ -60,6 +65,12 @@ class RouteJob:
     sensor_track: str = "lb1"
     agent_timeout: float = 60.0
     record_dir: str | None = None
+    seed_index: int | None = None
+
+    @property
+    def seed_key(self) -> int:
+        """The index that keys this route run's seed (``seed_index``, else ``index``)."""
+        return self.index if self.seed_index is None else self.seed_index
 
 
 @dataclass
@@ -122,7 +133,7 @@ def run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] 
             env = DrivingEnv(town=job.route.town, scenario=job.scenario,
                              route=RouteSpec(job.route.dense, list(job.route.events), job.route.id),
                              sensors=setup.sensors, observation="sensors")
-            obs, info = env.reset(seed=route_seed(job.seed, job.index, job.repetition))
+            obs, info = env.reset(seed=route_seed(job.seed, job.seed_key, job.repetition))
         except Exception as exc:  # noqa: BLE001 - the simulator failed
             rec = _record(job, rules, Failure.SIMULATION_CRASHED.status, 0.0, [], length, 0.0,
                           time.perf_counter() - t_start)

@@ -1,6 +1,7 @@
 """Run route jobs in one process or in N worker processes.
 
-Each route's result depends only on the run seed, its index and repetition,
+Each route's result depends only on the run seed, its position in the route
+file and its repetition (not on which other routes run: ``RouteJob.seed_index``),
 so the records are the same whatever the number of workers; they are added to
 the results file (atomically) as they arrive, keyed by index, so the file is
 ordered by route and identical to a one-worker run (but for wall-clock

@@ -67,7 +67,7 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--repetitions", default="1", help="runs per route")
     ap.add_argument("--workers", default="1", help="parallel worker processes")
     ap.add_argument("--record", default=None, metavar="DIR", help="write one MP4 of the composite view per route")
-    ap.add_argument("--routes-subset", default=None, help="route positions to run, e.g. 0-4,7")
+    ap.add_argument("--routes-subset", default=None, help="route positions to run, e.g. 0-4,7 (each in the traffic of a full run)")
     ap.add_argument("--agent-timeout", default="60", help="seconds one run_step may take")
     ap.add_argument("--track", default=None, help="sensor limits: lb1 (4 cameras) or letfuser (6 cameras); "
                                                   "default: letfuser for the LeTFuser agent, lb1 otherwise")
@@ -215,7 +215,7 @@ def _run(args: argparse.Namespace) -> int:
             jobs_all.append(RouteJob(index=n * reps + rep, route=planned[pos], agent_spec=resolved.spec,
                                      agent_config=args.agent_config, scenario=args.scenario, seed=seed,
                                      repetition=rep, sensor_track=track, agent_timeout=agent_timeout,
-                                     record_dir=args.record))
+                                     record_dir=args.record, seed_index=pos * reps + rep))
     try:
         results = ResultsFile.open(results_path, identity, len(jobs_all), resume=args.resume)
     except ResultsFileError as e:

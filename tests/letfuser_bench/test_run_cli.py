@@ -69,6 +69,19 @@ def test_two_workers_give_the_same_file(expert_smoke: Path, tmp_path: Path) -> N
     assert _strip(json.loads(two.read_text())) == _strip(json.loads(expert_smoke.read_text()))
 
 
+def test_a_routes_subset_drives_each_route_as_the_full_run_does(expert_smoke: Path, tmp_path: Path) -> None:
+    """`--routes-subset 2` reruns route 2 of the full run (same traffic, same record), not a route with
+    the seed of the subset's first slot: debugging one route of a results file must reproduce it."""
+    sub = tmp_path / "sub.json"
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "2", "--agent", "expert",
+               "--results", str(sub))
+    assert res.returncode == 0, res.stderr
+    (alone,) = _records(sub)
+    in_full = _records(expert_smoke)[2]
+    assert alone.pop("index") == 0 and in_full.pop("index") == 2
+    assert alone == in_full
+
+
 def test_killed_then_resumed_equals_uninterrupted(expert_smoke: Path, tmp_path: Path) -> None:
     path = tmp_path / "resume.json"
     cmd = [sys.executable, "-m", "letfuser_bench.run", "--scenario", "1WN", "--routes", "smoke", "--agent", "expert",
