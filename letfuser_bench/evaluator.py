@@ -13,6 +13,7 @@ are recorded as the leaderboard records them and never escape:
 from __future__ import annotations
 
 import concurrent.futures
+import sys
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -30,7 +31,7 @@ from letfuser_bench.scoring.criteria import RouteMonitor
 from letfuser_bench.scoring.rules import RuleSet, get_ruleset
 from letfuser_bench.scoring.statistics import Failure, build_route_record, route_status
 
-__all__ = ["RouteJob", "RouteOutcome", "run_route", "route_seed", "global_plans"]
+__all__ = ["RouteJob", "RouteOutcome", "run_route", "route_seed", "global_plans", "AGENT_TORCH_THREADS"]
 
 
 @dataclass(frozen=True)
@@ -85,6 +86,22 @@ class RouteOutcome:
     sim_time: float = 0.0
 
 
+AGENT_TORCH_THREADS = 1
+"""torch intra-op threads every route run starts with, whatever ``--workers`` and the machine's
+cores. A CPU kernel's float sums depend on how it splits them over threads: the shipped network's
+waypoints differ by about 2e-6 m between 1 and 2 threads, enough for a route to end otherwise
+(route 1 of town05 short: completed with 2 workers, timed out with 1 worker and its 2 threads,
+before the pin). The parallelism of an evaluation comes from ``--workers``; an agent may still
+set its own count in ``setup`` (LeTFuser: ``"num_threads"``), which then holds in every run."""
+
+
+def _pin_torch_threads() -> None:
+    """Set :data:`AGENT_TORCH_THREADS` if torch is loaded (an agent's module imported it)."""
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        torch.set_num_threads(AGENT_TORCH_THREADS)
+
+
 def route_seed(seed: int, index: int, repetition: int) -> int:
     """Seed of one route run, derived from the run seed, the route index and the repetition."""
     return int(np.random.SeedSequence([int(seed), int(index), int(repetition)]).generate_state(1)[0])
@@ -116,6 +133,7 @@ def run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] 
     rules = get_ruleset(job.ruleset)
     t_start = time.perf_counter()
     length = job.route.dense.length
+    _pin_torch_threads()
     setup = instantiate_agent(agent_cls, job.agent_config, sensor_track=job.sensor_track)
     if not setup.ok:
         rec = _record(job, rules, setup.status, 0.0, [], length, 0.0, time.perf_counter() - t_start)

@@ -1,9 +1,10 @@
 """Run route jobs in one process or in N worker processes.
 
 Each route's result depends only on the run seed, its position in the route
-file and its repetition (not on which other routes run: ``RouteJob.seed_index``),
-so the records are the same whatever the number of workers; they are added to
-the results file (atomically) as they arrive, keyed by index, so the file is
+file and its repetition: not on which other routes run (``RouteJob.seed_index``),
+nor on how many workers share the cores (every route gets the same torch thread
+count, ``evaluator.AGENT_TORCH_THREADS``). So the records are the same whatever
+the number of workers; they are added to the results file (atomically) as they arrive, keyed by index, so the file is
 ordered by route and identical to a one-worker run (but for wall-clock
 durations).
 """
@@ -16,13 +17,6 @@ from typing import Any
 from letfuser_bench.evaluator import RouteJob, RouteOutcome, run_route
 
 __all__ = ["run_jobs"]
-
-
-def _init_worker(threads: int) -> None:
-    """Share the cores between workers: a torch agent (already imported by the parent) gets
-    cores // workers intra-op threads instead of every core in every worker."""
-    if "torch" in sys.modules:
-        sys.modules["torch"].set_num_threads(threads)
 
 
 def _worker(args: tuple[RouteJob, str]) -> RouteOutcome:
@@ -72,12 +66,9 @@ def run_jobs(jobs: list[RouteJob], agent_cls: type, spec: str, results, workers:
                     break
         else:
             ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context("spawn")
-            import os
-
-            cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-            threads = max(1, cores // workers)
-            with ctx.Pool(processes=workers, maxtasksperchild=4, initializer=_init_worker,
-                          initargs=(threads,)) as pool:
+            # every route pins torch's threads itself (evaluator.AGENT_TORCH_THREADS), so the
+            # workers share the cores and a record does not depend on their number
+            with ctx.Pool(processes=workers, maxtasksperchild=4) as pool:
                 for job, outcome in zip(jobs, pool.imap(_worker, [(j, spec) for j in jobs])):
                     if take(outcome, job):
                         stopped = True

@@ -69,6 +69,32 @@ def test_two_workers_give_the_same_file(expert_smoke: Path, tmp_path: Path) -> N
     assert _strip(json.loads(two.read_text())) == _strip(json.loads(expert_smoke.read_text()))
 
 
+def test_a_torch_agent_gets_the_same_threads_whatever_the_workers(tmp_path: Path) -> None:
+    """A CPU kernel's float sums depend on its thread count (the shipped network's waypoints move by
+    ~2e-6 m between 1 and 2 threads, enough to change how a route ends), so every route runs with
+    evaluator.AGENT_TORCH_THREADS, with 1 worker as with 2, on any machine."""
+    plugin = tmp_path / "threads_agent.py"
+    plugin.write_text(textwrap.dedent('''
+        import torch
+        from agents.base import AutonomousAgent, VehicleControl
+
+        class ThreadsAgent(AutonomousAgent):
+            def run_step(self, input_data, timestamp):
+                raise RuntimeError(f"torch threads {torch.get_num_threads()}")  # ends the route at once
+    '''))
+    from letfuser_bench.evaluator import AGENT_TORCH_THREADS
+
+    files = []
+    for workers in ("1", "2"):
+        out = tmp_path / f"w{workers}.json"
+        res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0-1", "--agent",
+                   f"{plugin}:ThreadsAgent", "--workers", workers, "--results", str(out), timeout=240)
+        assert res.returncode == 0, res.stderr
+        files.append(_records(out))
+    assert files[0] == files[1]
+    assert [r["meta"]["agent_error"] for r in files[0]] == [f"RuntimeError: torch threads {AGENT_TORCH_THREADS}"] * 2
+
+
 def test_a_routes_subset_drives_each_route_as_the_full_run_does(expert_smoke: Path, tmp_path: Path) -> None:
     """`--routes-subset 2` reruns route 2 of the full run (same traffic, same record), not a route with
     the seed of the subset's first slot: debugging one route of a results file must reproduce it."""
