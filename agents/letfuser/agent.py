@@ -12,7 +12,7 @@ Config file (JSON)::
       "controller": {},                # ControllerConfig overrides
       "creep": null,                   # null: off (the paper); {} or CreepConfig overrides: on
       "red_light_stop": null,          # null: off (the paper); p in (0, 1): brake while red_light >= p
-      "num_threads": null,             # torch intra-op threads (null: leave as is)
+      "num_threads": null,             # torch intra-op threads (null: the harness's 1, evaluator.AGENT_TORCH_THREADS)
       "tune_allocator": true           # keep freed memory in the process (faster on CPU)
     }
 
