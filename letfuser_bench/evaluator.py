@@ -95,11 +95,15 @@ before the pin). The parallelism of an evaluation comes from ``--workers``; an a
 set its own count in ``setup`` (LeTFuser: ``"num_threads"``), which then holds in every run."""
 
 
-def _pin_torch_threads() -> None:
-    """Set :data:`AGENT_TORCH_THREADS` if torch is loaded (an agent's module imported it)."""
+def _pin_torch_threads() -> int | None:
+    """Set :data:`AGENT_TORCH_THREADS` if torch is loaded (an agent's module imported it);
+    returns the count it replaced (None: torch not loaded)."""
     torch = sys.modules.get("torch")
-    if torch is not None:
-        torch.set_num_threads(AGENT_TORCH_THREADS)
+    if torch is None:
+        return None
+    before = torch.get_num_threads()
+    torch.set_num_threads(AGENT_TORCH_THREADS)
+    return before
 
 
 def route_seed(seed: int, index: int, repetition: int) -> int:
@@ -129,11 +133,20 @@ def _record(job: RouteJob, rules: RuleSet, status: str, rc: float, events, lengt
 
 
 def run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] | None = None) -> RouteOutcome:
-    """Run one route with a fresh agent; never raises for agent faults."""
+    """Run one route with a fresh agent; never raises for agent faults. The agent runs with
+    :data:`AGENT_TORCH_THREADS`; the caller's torch thread count is restored afterwards."""
+    before = _pin_torch_threads()
+    try:
+        return _run_route(job, agent_cls, progress)
+    finally:
+        if before is not None:
+            sys.modules["torch"].set_num_threads(before)
+
+
+def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] | None) -> RouteOutcome:
     rules = get_ruleset(job.ruleset)
     t_start = time.perf_counter()
     length = job.route.dense.length
-    _pin_torch_threads()
     setup = instantiate_agent(agent_cls, job.agent_config, sensor_track=job.sensor_track)
     if not setup.ok:
         rec = _record(job, rules, setup.status, 0.0, [], length, 0.0, time.perf_counter() - t_start)
