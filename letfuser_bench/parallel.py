@@ -4,7 +4,8 @@ Each route's result depends only on the run seed, its position in the route
 file and its repetition: not on which other routes run (``RouteJob.seed_index``),
 nor on how many workers share the cores (every route gets the same torch thread
 count, ``evaluator.AGENT_TORCH_THREADS``). So the records are the same whatever
-the number of workers; they are added to the results file (atomically) as they arrive, keyed by index, so the file is
+the number of workers; they are added to the results file (atomically) as they
+arrive, keyed by index, so the file is
 ordered by route and identical to a one-worker run (but for wall-clock
 durations).
 """
