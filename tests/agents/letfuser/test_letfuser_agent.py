@@ -172,6 +172,8 @@ def test_config_errors(tmp_path: Path) -> None:
         LeTFuserAgent(write_config(tmp_path, model="giant"))
     with pytest.raises(AgentConfigError, match="speed_input must be true or false"):
         LeTFuserAgent(write_config(tmp_path, model_options={"speed_input": "false"}))
+    with pytest.raises(AgentConfigError, match="standstill_guard must be true or false"):
+        LeTFuserAgent(write_config(tmp_path, controller={"standstill_guard": 1}))
 
 
 def test_fingerprint_follows_the_weights_bytes_and_settings_not_the_paths(tmp_path: Path) -> None:
