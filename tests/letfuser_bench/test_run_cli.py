@@ -310,8 +310,15 @@ def test_record_writes_one_video_per_route(tmp_path: Path) -> None:
 
 
 def test_default_agent_is_the_shipped_letfuser_and_drives_a_smoke_route(tmp_path: Path) -> None:
+    # the first 20 m of smoke route 0 (straight, before its junction; timeout 21 s): the CI smoke
+    # episodes drive the shipped agent over the whole smoke set, this test needs it to drive at all
+    route = tmp_path / "smoke_start.xml"
+    route.write_text('<routes><route id="0" town="Town05">'
+                     '<waypoint x="221.750" y="448.806" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />'
+                     '<waypoint x="221.750" y="428.806" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />'
+                     '</route></routes>')
     out = tmp_path / "default.json"
-    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0", "--results", str(out))
+    res = _cli("--scenario", "1WN", "--routes", str(route), "--results", str(out))
     assert res.returncode == 0, res.stderr
     data = json.loads(out.read_text())
     assert data["entry_status"] in ("Finished", "Finished with agent errors")  # a timeout counts as the latter
