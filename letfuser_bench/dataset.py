@@ -16,7 +16,8 @@ Each item (one saved frame with its three successors in the same route):
 and the expert stays put over the label horizon) and starting (standing, and the
 expert moves off within it), so training can re-weight them (``train --wait-weight``,
 ``--start-weight``); :meth:`LeTFuserDataset.frame_flags` marks the frames whose labels
-stop for a traffic light or turn (``--light-weight``, ``--turn-weight``).
+stop for a traffic light or turn (``--light-weight``, ``--turn-weight``), and the starting
+frames that still show a red light (``--red-start-weight``).
 """
 from __future__ import annotations
 
@@ -30,6 +31,7 @@ import torch
 from torch.utils.data import Dataset
 
 from envs.sensors import decode_depth
+from envs.world.signals import LightState
 
 __all__ = ["FRAME_KINDS", "FRAME_FLAGS", "LeTFuserDataset", "route_folders", "to_code_frame", "STILL_SPEED",
            "START_DISTANCE", "TURN_ANGLE"]
@@ -40,9 +42,11 @@ START_DISTANCE = 0.5
 """A standing frame counts as starting when the expert is this far [m] from it at the last label frame."""
 FRAME_KINDS = ("moving", "waiting", "starting")
 """Names of the codes :meth:`LeTFuserDataset.frame_kinds` returns (0, 1, 2)."""
+_STOP_STATES = (int(LightState.YELLOW), int(LightState.RED))
+"""``light_state`` values of a light the ego must not cross on."""
 TURN_ANGLE = math.radians(15.0)
 """A frame counts as turning when the heading at its last label frame differs by this much [rad]."""
-FRAME_FLAGS = ("light", "turn")
+FRAME_FLAGS = ("light", "turn", "red_start")
 """Keys of :meth:`LeTFuserDataset.frame_flags`."""
 
 
@@ -110,25 +114,34 @@ class LeTFuserDataset(Dataset):
         """
         kinds = np.zeros(len(self.items), dtype=np.int64)
         for i, (_, k, meas) in enumerate(self.items):
-            m = meas[k]
-            if m["speed"] >= STILL_SPEED:
-                continue
-            last = meas[k + self.horizon]
-            kinds[i] = 2 if math.hypot(last["x"] - m["x"], last["y"] - m["y"]) >= START_DISTANCE else 1
+            if meas[k]["speed"] < STILL_SPEED:
+                kinds[i] = 2 if self._moves_off(meas, k) else 1
         return kinds
+
+    def _moves_off(self, meas: list[dict], k: int) -> bool:
+        """The ego at the last label frame lies :data:`START_DISTANCE` [m] or more from frame ``k``."""
+        m, last = meas[k], meas[k + self.horizon]
+        return math.hypot(last["x"] - m["x"], last["y"] - m["y"]) >= START_DISTANCE
 
     def frame_flags(self) -> dict[str, np.ndarray]:
         """Per item, from the measurements alone: ``light``, the expert stops for a traffic light
         (``light_hazard``) in this frame or within the label horizon, so the approach to the stop
         line counts too; ``turn``, the heading at the last label frame differs by
-        :data:`TURN_ANGLE` or more (bends and junction turns)."""
+        :data:`TURN_ANGLE` or more (bends and junction turns); ``red_start``, a starting frame
+        (:meth:`frame_kinds`) whose own light is red or yellow (``light_state``): the expert moves
+        off within the label horizon because the light turns green after the frame, so its
+        labels show a move-off that its image, showing red, forbids."""
         light = np.zeros(len(self.items), dtype=bool)
         turn = np.zeros(len(self.items), dtype=bool)
+        red_start = np.zeros(len(self.items), dtype=bool)
         for i, (_, k, meas) in enumerate(self.items):
+            m = meas[k]
             light[i] = any(bool(meas[k + j].get("light_hazard", False)) for j in range(self.horizon + 1))
-            dtheta = (meas[k + self.horizon]["theta"] - meas[k]["theta"] + math.pi) % (2.0 * math.pi) - math.pi
+            dtheta = (meas[k + self.horizon]["theta"] - m["theta"] + math.pi) % (2.0 * math.pi) - math.pi
             turn[i] = abs(dtheta) >= TURN_ANGLE
-        return {"light": light, "turn": turn}
+            red_start[i] = (m.get("light_state") in _STOP_STATES and m["speed"] < STILL_SPEED
+                            and self._moves_off(meas, k))
+        return {"light": light, "turn": turn, "red_start": red_start}
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         d, k, meas = self.items[i]

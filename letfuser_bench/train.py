@@ -3,7 +3,8 @@
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
         [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
-        [--light-weight L] [--turn-weight T] [--light-loss l1|bce] [--tls-pool avg|max] [--init WEIGHTS]
+        [--light-weight L] [--turn-weight T] [--red-start-weight R] [--light-loss l1|bce] [--tls-pool avg|max]
+        [--init WEIGHTS]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -75,13 +76,16 @@ def kind_sampling_weights(kinds: np.ndarray, wait_weight: float, start_weight: f
 
 
 def draw_weights(kinds: np.ndarray, flags: dict[str, np.ndarray], wait_weight: float = 1.0,
-                 start_weight: float = 1.0, light_weight: float = 1.0, turn_weight: float = 1.0) -> np.ndarray:
+                 start_weight: float = 1.0, light_weight: float = 1.0, turn_weight: float = 1.0,
+                 red_start_weight: float = 1.0) -> np.ndarray:
     """Per-frame draw weights: the kind's weight (:func:`kind_sampling_weights`), times
-    ``light_weight`` for frames flagged ``light`` and ``turn_weight`` for frames flagged
-    ``turn`` (:meth:`LeTFuserDataset.frame_flags`); a frame with both flags gets both."""
+    ``light_weight`` for frames flagged ``light``, ``turn_weight`` for frames flagged
+    ``turn`` and ``red_start_weight`` for frames flagged ``red_start``
+    (:meth:`LeTFuserDataset.frame_flags`); a frame with several flags gets each factor."""
     weights = kind_sampling_weights(kinds, wait_weight, start_weight)
     weights = weights * np.where(flags["light"], light_weight, 1.0)
-    return weights * np.where(flags["turn"], turn_weight, 1.0)
+    weights = weights * np.where(flags["turn"], turn_weight, 1.0)
+    return weights * np.where(flags["red_start"], red_start_weight, 1.0)
 
 
 def dataset_flags(dataset: Any) -> dict[str, np.ndarray]:
@@ -174,7 +178,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
           speed_dropout: float = 0.0, wait_weight: float = 1.0, start_weight: float = 1.0,
           speed_input: bool = True, reset_best: bool = False, light_weight: float = 1.0,
           turn_weight: float = 1.0, light_loss: str = "l1", init: str | None = None,
-          tls_pool: str = "avg") -> dict[str, Any]:
+          tls_pool: str = "avg", red_start_weight: float = 1.0) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -213,6 +217,12 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     within the label horizon (about 4 %; the network under-steers in bends). The log
     records the expected share of each flag in the draw. One trial (2 and 4 for four
     epochs from the shipped checkpoint) drove worse closed loop; see the README.
+
+    ``red_start_weight`` (1 in the paper; 0 allowed) multiplies the draw weight of the
+    starting frames that still show a red or yellow light (flag ``red_start``): the light
+    turns green within the label horizon, so the labels move off while the image shows
+    red. In the expert's training data they are four in five (161 of 196) of the move-offs
+    at a light with no car ahead, so they teach "red → go" where the lamp is the only cue.
 
     ``light_loss`` "bce" trains the red-light head with BCE on its logit instead of the
     paper's L1 on its probability (:func:`letfuser_bench.losses.red_light_loss`), in
@@ -280,7 +290,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     gen = torch.Generator()
     per_epoch = min(epoch_frames, len(train_set)) if epoch_frames else len(train_set)
     kinds, flags = dataset_kinds(train_set), dataset_flags(train_set)
-    weights = draw_weights(kinds, flags, wait_weight, start_weight, light_weight, turn_weight)
+    weights = draw_weights(kinds, flags, wait_weight, start_weight, light_weight, turn_weight, red_start_weight)
     sampler = epoch_sampler(weights, per_epoch, gen)
     kind_shares, flag_shares = _kind_shares(kinds, weights), _flag_shares(flags, weights)
     train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,
@@ -345,7 +355,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "train_frames": len(train_set), "epoch_frames": per_epoch, "val_frames": len(val_set),
                  "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
                  "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares,
-                 "light_weight": light_weight, "turn_weight": turn_weight, "flag_shares": flag_shares,
+                 "light_weight": light_weight, "turn_weight": turn_weight, "red_start_weight": red_start_weight,
+                 "flag_shares": flag_shares,
                  "speed_input": speed_input, "light_loss": light_loss, "init": init, "init_changes": init_changes,
                  "tls_pool": tls_pool}
         with log_path.open("a") as f:
@@ -460,6 +471,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--turn-weight", default="1",
                     help="draw-weight factor in (0, 1000] of frames where the expert turns by 15 deg or more "
                          "within the label horizon (paper: 1)")
+    ap.add_argument("--red-start-weight", default="1",
+                    help="draw-weight factor in [0, 1000] of standing frames that show a red or yellow light "
+                         "while their labels move off (the light turns green after the frame; paper: 1)")
     ap.add_argument("--light-loss", default="l1",
                     help="loss of the red-light head: l1 on its probability (paper) or bce on its logit")
     ap.add_argument("--tls-pool", default="avg",
@@ -485,13 +499,16 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"--speed-dropout {args.speed_dropout}: give a share in [0, 1)")
         kind_weights = {}
         for flag, text in (("--wait-weight", args.wait_weight), ("--start-weight", args.start_weight),
-                           ("--light-weight", args.light_weight), ("--turn-weight", args.turn_weight)):
+                           ("--light-weight", args.light_weight), ("--turn-weight", args.turn_weight),
+                           ("--red-start-weight", args.red_start_weight)):
             try:
                 value = float(text)
             except ValueError:
                 value = math.nan
-            if not (math.isfinite(value) and 0.0 < value <= 1000.0):
-                raise ValueError(f"{flag} {text}: give a draw weight in (0, 1000] (1 = as recorded)")
+            zero_ok = flag == "--red-start-weight"  # a small subset: leaving it out leaves frames to draw
+            if not (math.isfinite(value) and (0.0 <= value if zero_ok else 0.0 < value) and value <= 1000.0):
+                span = "[0, 1000]" if zero_ok else "(0, 1000]"
+                raise ValueError(f"{flag} {text}: give a draw weight in {span} (1 = as recorded)")
             kind_weights[flag] = value
         if epochs < 1 or bs < 1 or min(max_frames, workers, threads, epoch_frames, val_frames) < 0:
             raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --epoch-frames, --val-frames, "
@@ -519,6 +536,7 @@ def main(argv: list[str] | None = None) -> int:
                       start_weight=kind_weights["--start-weight"], speed_input=not args.no_speed_input,
                       reset_best=args.reset_best, light_weight=kind_weights["--light-weight"],
                       turn_weight=kind_weights["--turn-weight"], light_loss=args.light_loss, init=args.init,
+                      red_start_weight=kind_weights["--red-start-weight"],
                       tls_pool=args.tls_pool)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)

@@ -126,11 +126,12 @@ def test_train_cli_checkpoints_and_resumes(tiny_set: Path, tmp_path: Path) -> No
     from letfuser_bench.train import main
 
     out = tmp_path / "run"
-    assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
-                 "--max-frames", "8", "--batch-size", "4", "--quiet"]) == 0
+    # validation on 4 evenly spaced frames: the whole smoke recording takes most of a minute per epoch
+    common = ["--config", "lite", "--data", str(tiny_set), "--out", str(out), "--max-frames", "8",
+              "--val-frames", "4", "--batch-size", "4", "--quiet"]
+    assert main(common + ["--epochs", "1"]) == 0
     assert (out / "best.safetensors").exists() and (out / "last.pt").exists() and (out / "curves.png").exists()
-    assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "2", "--out", str(out),
-                 "--max-frames", "8", "--batch-size", "4", "--resume", str(out / "last.pt"), "--quiet"]) == 0
+    assert main(common + ["--epochs", "2", "--resume", str(out / "last.pt")]) == 0
     log = [json.loads(l) for l in (out / "log.jsonl").read_text().splitlines()]
     assert [r["epoch"] for r in log] == [1, 2]
     assert set(log[-1]["metrics"]) == {"Acc_TL", "MAE_SP", "BCE_SEG", "MAE_WP", "MAE_ST", "MAE_TH", "MAE_BR"}
@@ -198,14 +199,15 @@ def test_resumed_training_equals_an_uninterrupted_run(tiny_set: Path, tmp_path: 
 
 
 def _measurement_folder(root: Path, track: list[tuple[float, float]], thetas: list[float] | None = None,
-                        light: list[bool] | None = None) -> Path:
+                        light: list[bool] | None = None, states: list[int] | None = None) -> Path:
     """A route folder holding only measurements: (x [m], speed [m/s]) per saved frame, with
-    optional headings [rad] and ``light_hazard`` flags."""
+    optional headings [rad], ``light_hazard`` flags and ``light_state`` values (default 3, off)."""
     folder = root / "town02_1WN_route0"
     (folder / "measurements").mkdir(parents=True)
     for k, (x, speed) in enumerate(track):
         m = {"x": x, "y": 10.0, "theta": thetas[k] if thetas else 0.0, "speed": speed, "x_command": x + 20.0,
-             "y_command": 10.0, "light_hazard": bool(light[k]) if light else False}
+             "y_command": 10.0, "light_hazard": bool(light[k]) if light else False,
+             "light_state": states[k] if states else 3}
         (folder / "measurements" / f"{k:04d}.json").write_text(json.dumps(m))
     return folder
 
@@ -253,12 +255,28 @@ def test_frame_flags_mark_light_stops_and_turns(tmp_path: Path) -> None:
     assert sub["light"].tolist() == [True, False, True] and sub["turn"].tolist() == [True, False, True]
 
 
+def test_red_start_marks_move_offs_that_still_show_a_red_light(tmp_path: Path) -> None:
+    """``red_start``: standing, the labels move off (last label frame ≥ 0.5 m away), and the
+    frame's own light is red (2) or yellow (1); a green (0) or no light (3) move-off is not one,
+    and neither is a red frame whose labels stay put or one that already rolls."""
+    #          0 red wait  1 red       2 yellow    3 green     4 no light  5 red, moving
+    track = [(0.0, 0.0), (0.0, 0.0), (0.0, 0.05), (0.0, 0.0), (0.1, 0.0), (0.6, 1.2), (1.5, 2.0),
+             (2.9, 2.8), (4.8, 3.6)]
+    states = [2, 2, 1, 0, 3, 2, 0, 0, 0]
+    ds = LeTFuserDataset([_measurement_folder(tmp_path, track, states=states)])
+    # frame k's last label is frame k + 3: x 0.0 (0 waits), 0.1 (1 waits: 0.1 m), then 0.6, 1.5, 2.9 m
+    assert ds.frame_kinds().tolist() == [1, 1, 2, 2, 2, 0]
+    assert ds.frame_flags()["red_start"].tolist() == [False, False, True, False, False, False]
+
+
 def test_draw_weights_multiply_kind_and_flag_weights() -> None:
     from letfuser_bench.train import draw_weights
 
     kinds = np.array([0, 1, 2, 0, 2])
-    flags = {"light": np.array([False, True, False, True, True]), "turn": np.array([True, False, False, True, False])}
+    flags = {"light": np.array([False, True, False, True, True]), "turn": np.array([True, False, False, True, False]),
+             "red_start": np.array([False, False, False, False, True])}
     assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0).tolist() == [3.0, 1.0, 4.0, 6.0, 8.0]
+    assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0, 0.0).tolist() == [3.0, 1.0, 4.0, 6.0, 0.0]
     assert draw_weights(kinds, flags).tolist() == [1.0] * 5
 
 
@@ -266,7 +284,7 @@ def test_weighted_epoch_draw_follows_the_kind_weights() -> None:
     from letfuser_bench.train import draw_weights, epoch_sampler
 
     kinds = np.array([0] * 80 + [1] * 15 + [2] * 5)
-    no_flags = {"light": np.zeros(100, dtype=bool), "turn": np.zeros(100, dtype=bool)}
+    no_flags = {name: np.zeros(100, dtype=bool) for name in ("light", "turn", "red_start")}
     gen = torch.Generator()
     gen.manual_seed(3)
     plain = list(epoch_sampler(draw_weights(kinds, no_flags), 50, gen))
@@ -278,7 +296,7 @@ def test_weighted_epoch_draw_follows_the_kind_weights() -> None:
     assert np.allclose(np.bincount(drawn, minlength=3) / drawn.size, expected, atol=0.01)
     gen.manual_seed(3)
     assert (kinds[list(epoch_sampler(weights, 40000, gen))] == drawn).all()  # seeded
-    turns = {"light": no_flags["light"], "turn": np.arange(100) % 10 == 0}  # 10 % of the frames
+    turns = no_flags | {"turn": np.arange(100) % 10 == 0}  # 10 % of the frames
     gen.manual_seed(3)
     drawn_turns = turns["turn"][list(epoch_sampler(draw_weights(kinds, turns, turn_weight=4.0), 40000, gen))]
     assert drawn_turns.mean() == pytest.approx(40 / 130, abs=0.01)
@@ -290,20 +308,23 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
     out = tmp_path / "run"
     assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
                  "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet",
-                 "--wait-weight", "0.5", "--start-weight", "4", "--turn-weight", "3"]) == 0
+                 "--wait-weight", "0.5", "--start-weight", "4", "--turn-weight", "3",
+                 "--red-start-weight", "0"]) == 0
     entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
     assert entry["wait_weight"] == 0.5 and entry["start_weight"] == 4.0
-    assert entry["light_weight"] == 1.0 and entry["turn_weight"] == 3.0
+    assert entry["light_weight"] == 1.0 and entry["turn_weight"] == 3.0 and entry["red_start_weight"] == 0.0
     train_set = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"}))
-    kinds, turn = train_set.frame_kinds(), train_set.frame_flags()["turn"]
-    weights = np.array([1.0, 0.5, 4.0])[kinds] * np.where(turn, 3.0, 1.0)
+    kinds, flags = train_set.frame_kinds(), train_set.frame_flags()
+    turn = flags["turn"]
+    weights = np.array([1.0, 0.5, 4.0])[kinds] * np.where(turn, 3.0, 1.0) * np.where(flags["red_start"], 0.0, 1.0)
     assert (kinds > 0).any()  # the smoke drive starts from a standstill
     expected = {name: weights[kinds == code].sum() / weights.sum()
                 for code, name in enumerate(("moving", "waiting", "starting"))}
     assert entry["kind_shares"] == pytest.approx(expected, abs=1e-4)
     assert entry["flag_shares"]["turn"] == pytest.approx(weights[turn].sum() / weights.sum(), abs=1e-4)
     for flag, value in (("--start-weight", "0"), ("--wait-weight", "abc"), ("--start-weight", "inf"),
-                        ("--light-weight", "-1"), ("--turn-weight", "1001")):
+                        ("--light-weight", "-1"), ("--turn-weight", "1001"), ("--red-start-weight", "-0.5"),
+                        ("--red-start-weight", "1001")):
         bad = tmp_path / f"bad{flag}{value}"
         assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), flag, value]) == 2
         assert not bad.exists()
