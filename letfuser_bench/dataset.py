@@ -128,9 +128,9 @@ class LeTFuserDataset(Dataset):
         (``light_hazard``) in this frame or within the label horizon, so the approach to the stop
         line counts too; ``turn``, the heading at the last label frame differs by
         :data:`TURN_ANGLE` or more (bends and junction turns); ``red_start``, a starting frame
-        (:meth:`frame_kinds`) whose own light is red or yellow (``light_state``): the expert moves
-        off within the label horizon because the light turns green after the frame, so its
-        labels show a move-off that its image, showing red, forbids."""
+        (:meth:`frame_kinds`) whose own light is red or yellow (``light_state``): its labels show
+        the expert moving off within the label horizon (at a red one, because the light turns
+        green after the frame) while its image shows a light that forbids it."""
         light = np.zeros(len(self.items), dtype=bool)
         turn = np.zeros(len(self.items), dtype=bool)
         red_start = np.zeros(len(self.items), dtype=bool)

@@ -219,10 +219,11 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     epochs from the shipped checkpoint) drove worse closed loop; see the README.
 
     ``red_start_weight`` (1 in the paper; 0 allowed) multiplies the draw weight of the
-    starting frames that still show a red or yellow light (flag ``red_start``): the light
+    starting frames that still show a red or yellow light (flag ``red_start``): a red light
     turns green within the label horizon, so the labels move off while the image shows
     red. In the expert's training data they are four in five (161 of 196) of the move-offs
     at a light with no car ahead, so they teach "red → go" where the lamp is the only cue.
+    One trial (0, four epochs from the shipped file) drove worse closed loop; see the README.
 
     ``light_loss`` "bce" trains the red-light head with BCE on its logit instead of the
     paper's L1 on its probability (:func:`letfuser_bench.losses.red_light_loss`), in
