@@ -28,7 +28,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from agents.base import VehicleControl
+from agents.base import AgentInputError, VehicleControl
 from agents.baselines import compass_to_yaw, gps_to_world
 from agents.letfuser.agent import LeTFuserAgent
 from agents.letfuser.sensors import rgb_strip
@@ -46,10 +46,10 @@ class TraceLeTFuserAgent(LeTFuserAgent):
     def setup(self, path_to_conf_file: str) -> None:
         root = os.environ.get("LETFUSER_TRACE_DIR")
         if not root:
-            raise RuntimeError("set LETFUSER_TRACE_DIR to the folder for the traces")
+            raise AgentInputError("set LETFUSER_TRACE_DIR to the folder for the traces")
         every = os.environ.get("LETFUSER_TRACE_EVERY", "10")
         if not every.isdigit():
-            raise RuntimeError(f"LETFUSER_TRACE_EVERY={every!r}: give a whole number of ticks (0 = no images)")
+            raise AgentInputError(f"LETFUSER_TRACE_EVERY={every!r}: give a whole number of ticks (0 = no images)")
         self.trace_every = int(every)
         self.trace_dir = Path(root) / f"{os.getpid()}-{next(_RUNS)}"  # made at the first tick: the
         super().setup(path_to_conf_file)  # harness also builds the agent once for its identity

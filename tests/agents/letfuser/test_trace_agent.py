@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agents.base import Location, RoadOption, Transform
+from agents.base import AgentInputError, Location, RoadOption, Transform
 from agents.letfuser import LeTFuserAgent
 from agents.letfuser.synthetic import synthetic_input_data, world_to_gnss
 from letfuser_bench.agent_loader import resolve_agent
@@ -53,9 +53,9 @@ def test_trace_rows_follow_the_ticks_and_the_drive_is_unchanged(tmp_path: Path, 
 def test_trace_needs_its_folder(tmp_path: Path, monkeypatch) -> None:
     monkeypatch.delenv("LETFUSER_TRACE_DIR", raising=False)
     cls = resolve_agent(TRACE_AGENT).cls
-    with pytest.raises(RuntimeError, match="LETFUSER_TRACE_DIR"):
+    with pytest.raises(AgentInputError, match="LETFUSER_TRACE_DIR"):
         _agent(cls, tmp_path)
     monkeypatch.setenv("LETFUSER_TRACE_DIR", str(tmp_path))
     monkeypatch.setenv("LETFUSER_TRACE_EVERY", "half")
-    with pytest.raises(RuntimeError, match="LETFUSER_TRACE_EVERY"):
+    with pytest.raises(AgentInputError, match="LETFUSER_TRACE_EVERY"):
         _agent(cls, tmp_path)
