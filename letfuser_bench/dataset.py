@@ -4,6 +4,8 @@ Each item (one saved frame with its three successors in the same route):
 
 * ``rgb`` float32 (3, 160, 768), 0–255; ``depth`` float32 (1, 160, 768) [m];
 * ``semantics`` int64 (160, 768) CARLA tags (the loss one-hot encodes them, 23 classes);
+  with ``lamp_classes`` the lit lamps' pixels carry their colour's class
+  (:mod:`letfuser_bench.lamps`);
 * ``target_point`` float32 (2,): the next global-plan point in the ego frame of
   the LeTFuser code (x right, y = −forward) [m]; ``command`` int64 (``RoadOption − 1``);
   ``speed`` float32 (1,) [m/s];
@@ -32,6 +34,7 @@ from torch.utils.data import Dataset
 
 from envs.sensors import decode_depth
 from envs.world.signals import LightState
+from letfuser_bench.lamps import lamp_labels
 
 __all__ = ["FRAME_KINDS", "FRAME_FLAGS", "LeTFuserDataset", "route_folders", "to_code_frame", "STILL_SPEED",
            "START_DISTANCE", "TURN_ANGLE"]
@@ -86,11 +89,14 @@ class LeTFuserDataset(Dataset):
     Args:
         folders: route folders (see :func:`route_folders`).
         horizon: saved frames of look-ahead needed for the waypoint labels.
+        lamp_classes: relabel the lit lamps' traffic-light pixels of ``semantics`` by colour
+            (:func:`letfuser_bench.lamps.lamp_labels`; not the paper).
     """
 
-    def __init__(self, folders: list[Path], horizon: int = 3) -> None:
+    def __init__(self, folders: list[Path], horizon: int = 3, lamp_classes: bool = False) -> None:
         self.items: list[tuple[Path, int, list[dict]]] = []
         self.horizon = horizon
+        self.lamp_classes = lamp_classes
         for d in folders:
             files = sorted((d / "measurements").glob("*.json"))
             meas = [json.loads(f.read_text()) for f in files]
@@ -150,6 +156,8 @@ class LeTFuserDataset(Dataset):
         dpng = cv2.imread(str(d / "depth" / name), cv2.IMREAD_COLOR)
         depth = decode_depth(np.concatenate([dpng, np.full(dpng.shape[:2] + (1,), 255, np.uint8)], axis=2))
         sem = cv2.imread(str(d / "semantics" / name), cv2.IMREAD_UNCHANGED)
+        if self.lamp_classes:
+            sem = lamp_labels(sem, rgb)
         m = meas[k]
         th = m["theta"]
         tp = to_code_frame(m["x_command"] - m["x"], m["y_command"] - m["y"], th)

@@ -8,6 +8,8 @@ map; every other task: L1. ``total = Σ w_i L_i`` with initial w =
 ``light_loss="bce"`` (not the paper's) replaces the red light's L1 on the sigmoid
 by BCE on its logit: once the head saturates at a large negative logit, the sigmoid's
 slope (≈ e^logit) leaves the L1 almost no gradient, and the head never fires again.
+``lamp_weight`` > 0 (not the paper) adds a per-colour balanced BCE and Dice of the lit-lamp classes to the
+segmentation task (:mod:`letfuser_bench.lamps`).
 
 Weightings:
 
@@ -30,6 +32,8 @@ from typing import Any
 
 import torch
 import torch.nn.functional as F
+
+from letfuser_bench.lamps import lamp_loss
 
 __all__ = ["TASKS", "INITIAL_WEIGHTS", "LIGHT_LOSSES", "task_losses", "red_light_loss", "TaskWeighting",
            "shared_parameters", "dice_loss", "segmentation_bce"]
@@ -119,11 +123,20 @@ def red_light_loss(out: dict[str, torch.Tensor], label: torch.Tensor, kind: str 
 
 
 def task_losses(out: dict[str, torch.Tensor], batch: dict[str, torch.Tensor],
-                twice_differentiable: bool = False, light_loss: str = "l1") -> dict[str, torch.Tensor]:
+                twice_differentiable: bool = False, light_loss: str = "l1",
+                lamp_weight: float = 0.0) -> dict[str, torch.Tensor]:
     """The eight task losses (unweighted) of one batch (see :func:`segmentation_loss` and
-    :func:`red_light_loss`)."""
+    :func:`red_light_loss`).
+
+    ``lamp_weight`` > 0 (not the paper) adds that multiple of the per-colour lit-lamp loss
+    (:func:`letfuser_bench.lamps.lamp_loss`) to the segmentation task, for labels
+    relabelled with :func:`letfuser_bench.lamps.lamp_labels`.
+    """
+    seg = segmentation_loss(out["segmentation"], batch["semantics"], twice_differentiable=twice_differentiable)
+    if lamp_weight > 0.0:
+        seg = seg + lamp_weight * lamp_loss(out["segmentation"], batch["semantics"])
     return {
-        "seg": segmentation_loss(out["segmentation"], batch["semantics"], twice_differentiable=twice_differentiable),
+        "seg": seg,
         "wp": F.l1_loss(out["waypoints"], batch["waypoints"]),
         "steer": F.l1_loss(out["steer"], batch["steer"]),
         "throttle": F.l1_loss(out["throttle"], batch["throttle"]),

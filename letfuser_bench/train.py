@@ -4,7 +4,7 @@
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
         [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
         [--light-weight L] [--turn-weight T] [--red-start-weight R] [--light-loss l1|bce] [--tls-pool avg|max]
-        [--init WEIGHTS]
+        [--lamp-classes [--lamp-weight W]] [--init WEIGHTS]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -178,7 +178,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
           speed_dropout: float = 0.0, wait_weight: float = 1.0, start_weight: float = 1.0,
           speed_input: bool = True, reset_best: bool = False, light_weight: float = 1.0,
           turn_weight: float = 1.0, light_loss: str = "l1", init: str | None = None,
-          tls_pool: str = "avg", red_start_weight: float = 1.0) -> dict[str, Any]:
+          tls_pool: str = "avg", red_start_weight: float = 1.0, lamp_classes: bool = False,
+          lamp_weight: float = 0.25) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -237,6 +238,15 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
 
     ``tls_pool`` "max" pools the red-light head's stage-3 tokens by their maximum instead of
     the paper's average (:attr:`LeTFuserConfig.tls_pool`); the weights file records it.
+
+    ``lamp_classes`` (not the paper) relabels the lit lamps' traffic-light pixels by colour in
+    the segmentation target (:mod:`letfuser_bench.lamps`: red 14, yellow 15, green 16) and
+    adds ``lamp_weight`` times their per-colour loss (:func:`letfuser_bench.lamps.lamp_loss`,
+    about 5 per unit weight on the shipped network, 0.1–0.5 once learnt) to the segmentation
+    task, in training and validation alike,
+    so the network must tell a red lamp from a green one; the semantic depth cloud, built
+    from the predicted classes, then carries each colour to the planner. The validation
+    metrics gain ``Dice_lamp_red``, ``Dice_lamp_yellow`` and ``Dice_lamp_green``.
     """
     import torch
     from torch.utils.data import DataLoader, Subset
@@ -265,6 +275,11 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 f"--resume {resume}: the checkpoint was trained {'with' if trained_with else 'without'} the speed "
                 f"input; {'drop' if trained_with else 'add'} --no-speed-input to continue it, or add "
                 f"--reset-best to start a new stage {'without' if not speed_input else 'with'} it")
+        trained_lamps = bool(ckpt.get("lamp_classes", False))  # checkpoints before the flag have none
+        if trained_lamps != lamp_classes and not reset_best:
+            raise ValueError(f"--resume {resume}: the checkpoint was trained {'with' if trained_lamps else 'without'} "
+                             f"--lamp-classes; {'add' if trained_lamps else 'drop'} it to continue the run, or add "
+                             f"--reset-best to start a new stage")
         trained_pool = str(ckpt.get("tls_pool", "avg"))  # checkpoints before the field all pool by avg
         if trained_pool != tls_pool:
             raise ValueError(f"--resume {resume}: the checkpoint's red-light head pools by {trained_pool}; "
@@ -282,8 +297,10 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     if not val_folders:
         k = max(1, len(train_folders) // 10)
         val_folders, train_folders = train_folders[-k:], train_folders[:-k] or train_folders
-    train_set = LeTFuserDataset(train_folders)
-    val_set = LeTFuserDataset(val_folders)
+    train_set = LeTFuserDataset(train_folders, lamp_classes=lamp_classes)
+    val_set = LeTFuserDataset(val_folders, lamp_classes=lamp_classes)
+    if not lamp_classes:
+        lamp_weight = 0.0
     if val_frames and len(val_set) > val_frames:
         val_set = Subset(val_set, np.linspace(0, len(val_set) - 1, val_frames).round().astype(int).tolist())
     if max_frames and len(train_set) > max_frames:
@@ -330,7 +347,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 batch["speed"] = batch["speed"].masked_fill(hide[:, None], 0.0)
             out_ = _forward(model, batch)
             losses = task_losses(out_, batch, twice_differentiable=weighting == "mgn" and b == n_batches - 1,
-                                 light_loss=light_loss)
+                                 light_loss=light_loss, lamp_weight=lamp_weight)
             total = mtl.total(losses)
             opt.zero_grad()
             total.backward(retain_graph=weighting != "none")
@@ -340,14 +357,15 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 sums[t] += float(losses[t].detach())
             bar.set_postfix_str(f"loss {float(total.detach()):.3f}")
         train_losses = {t: v / max(n_batches, 1) for t, v in sums.items()}
-        val_losses, metrics = evaluate(model, val_loader, light_loss)
+        val_losses, metrics = evaluate(model, val_loader, light_loss, lamp_weight)
         val_total = sum(val_losses.values())
         sched.step(val_total)
         improved = val_total < best - 1e-9
         if improved:
             best, since_best = val_total, 0
             save_weights(model, out_dir / "best.safetensors", extra={"epoch": epoch + 1, "val_loss": val_total,
-                                                                     "metrics": metrics, "weighting": weighting})
+                                                                     "metrics": metrics, "weighting": weighting,
+                                                                     "lamp_classes": lamp_classes})
         else:
             since_best += 1
         entry = {"epoch": epoch + 1, "train": train_losses, "val": val_losses, "val_total": val_total,
@@ -359,13 +377,13 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "light_weight": light_weight, "turn_weight": turn_weight, "red_start_weight": red_start_weight,
                  "flag_shares": flag_shares,
                  "speed_input": speed_input, "light_loss": light_loss, "init": init, "init_changes": init_changes,
-                 "tls_pool": tls_pool}
+                 "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                     "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
                     "since_best": since_best, "rng": torch.get_rng_state(), "speed_input": speed_input,
-                    "tls_pool": tls_pool},
+                    "tls_pool": tls_pool, "lamp_classes": lamp_classes},
                    out_dir / "last.pt.tmp")
         os.replace(out_dir / "last.pt.tmp", out_dir / "last.pt")
         plot_curves(log_path, out_dir / "curves.png")
@@ -377,27 +395,45 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     return entry
 
 
-def evaluate(model, loader, light_loss: str = "l1") -> tuple[dict[str, float], dict[str, float]]:
-    """Mean task losses (the red light's by ``light_loss``) and the Table 3 metrics on a loader."""
+def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0) -> tuple[dict[str, float], dict[str, float]]:
+    """Mean task losses (the red light's by ``light_loss``, the lamp Dice's by ``lamp_weight``)
+    and the Table 3 metrics on a loader; with ``lamp_weight`` > 0 also the lit-lamp Dice per
+    colour over the whole loader (``Dice_lamp_red`` …)."""
     import torch
 
+    from letfuser_bench.lamps import LAMP_CLASSES
     from letfuser_bench.losses import TASKS, task_losses
 
     model.eval()
     sums = {t: 0.0 for t in TASKS}
+    lamp_sums = np.zeros((2, len(LAMP_CLASSES)))  # Σ p·t, Σ p + Σ t per colour
     msum: dict[str, float] = {}
     n_batches = 0
     with torch.inference_mode():
         for batch in loader:
             o = _forward(model, batch)
-            for t, v in task_losses(o, batch, light_loss=light_loss).items():
+            for t, v in task_losses(o, batch, light_loss=light_loss, lamp_weight=lamp_weight).items():
                 sums[t] += float(v)
+            if lamp_weight > 0.0:
+                lamp_sums = lamp_sums + _lamp_overlap(o["segmentation"], batch["semantics"], LAMP_CLASSES)
             for k, v in task_metrics(o, batch).items():
                 msum[k] = msum.get(k, 0.0) + v
             n_batches += 1
     n = max(msum.get("n", 0.0), 1.0)
     metrics = {k: v / n for k, v in msum.items() if k != "n"}
+    if lamp_weight > 0.0:
+        for j, colour in enumerate(LAMP_CLASSES):
+            metrics[f"Dice_lamp_{colour}"] = float((2.0 * lamp_sums[0, j] + 1.0) / (lamp_sums[1, j] + 1.0))
     return {t: v / max(n_batches, 1) for t, v in sums.items()}, metrics
+
+
+def _lamp_overlap(prob: Any, labels: Any, classes: dict[str, int]) -> np.ndarray:
+    """(2, colours): Σ p·t and Σ p + Σ t of each lamp class's scores against its labels."""
+    out = np.zeros((2, len(classes)))
+    for j, c in enumerate(classes.values()):
+        p, t = prob[:, c], (labels == c).to(prob.dtype)
+        out[0, j], out[1, j] = float((p * t).sum()), float(p.sum() + t.sum())
+    return out
 
 
 def plot_curves(log_path: Path, png: Path) -> None:
@@ -479,6 +515,11 @@ def main(argv: list[str] | None = None) -> int:
                     help="loss of the red-light head: l1 on its probability (paper) or bce on its logit")
     ap.add_argument("--tls-pool", default="avg",
                     help="red-light head pooling of the stage-3 tokens: avg (paper) or max")
+    ap.add_argument("--lamp-classes", action="store_true",
+                    help="relabel lit traffic-light lamps by colour in the segmentation target and add their Dice "
+                         "to the loss (not the paper)")
+    ap.add_argument("--lamp-weight", default="0.25",
+                    help="with --lamp-classes: weight in (0, 100] of the lit-lamp loss within the segmentation task")
     ap.add_argument("--init", default=None,
                     help="start from this weights file (.safetensors) with a fresh optimiser (fine-tuning)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
@@ -511,6 +552,11 @@ def main(argv: list[str] | None = None) -> int:
                 span = "[0, 1000]" if zero_ok else "(0, 1000]"
                 raise ValueError(f"{flag} {text}: give a draw weight in {span} (1 = as recorded)")
             kind_weights[flag] = value
+        lamp_weight = _number("--lamp-weight", args.lamp_weight, float)
+        if not (math.isfinite(lamp_weight) and 0.0 < lamp_weight <= 100.0):
+            raise ValueError(f"--lamp-weight {args.lamp_weight}: give a weight in (0, 100]")
+        if args.lamp_weight != ap.get_default("lamp_weight") and not args.lamp_classes:
+            raise ValueError("--lamp-weight needs --lamp-classes (the lamp loss reads the lamp labels)")
         if epochs < 1 or bs < 1 or min(max_frames, workers, threads, epoch_frames, val_frames) < 0:
             raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --epoch-frames, --val-frames, "
                              "--workers, --threads >= 0")
@@ -538,7 +584,8 @@ def main(argv: list[str] | None = None) -> int:
                       reset_best=args.reset_best, light_weight=kind_weights["--light-weight"],
                       turn_weight=kind_weights["--turn-weight"], light_loss=args.light_loss, init=args.init,
                       red_start_weight=kind_weights["--red-start-weight"],
-                      tls_pool=args.tls_pool)
+                      tls_pool=args.tls_pool, lamp_classes=args.lamp_classes,
+                      lamp_weight=lamp_weight)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -482,3 +482,32 @@ def test_max_pooled_red_light_head_fine_tunes_from_an_average_pooled_file(tiny_s
     assert float(mx.tls_predictor[0](f3).max()) == pytest.approx(48.0)
     with pytest.raises(ValueError, match="tls_pool"):
         build_model("lite", tls_pool="median")
+
+
+def test_train_cli_lamp_classes_are_logged_scored_and_kept_on_resume(tiny_set: Path, tmp_path: Path,
+                                                                     capsys: pytest.CaptureFixture) -> None:
+    from letfuser_bench.train import main
+
+    plain, lamps = tmp_path / "plain", tmp_path / "lamps"
+    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "2", "--val-frames", "2",
+              "--batch-size", "2", "--quiet", "--no-speed-input"]
+    assert main(common + ["--out", str(plain), "--epochs", "1"]) == 0
+    assert main(common + ["--out", str(lamps), "--epochs", "1", "--lamp-classes", "--lamp-weight", "1"]) == 0
+    base = json.loads((plain / "log.jsonl").read_text().splitlines()[-1])
+    entry = json.loads((lamps / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["lamp_classes"] is True and base["lamp_classes"] is False
+    assert entry["lamp_weight"] == 1.0 and base["lamp_weight"] == 0.0
+    assert {"Dice_lamp_red", "Dice_lamp_yellow", "Dice_lamp_green"} <= set(entry["metrics"])
+    assert not any(k.startswith("Dice_lamp") for k in base["metrics"])
+    # the same first epoch (same seed), plus the lamp loss: a fresh network predicts no lamp well
+    assert entry["val"]["seg"] > base["val"]["seg"] + 0.3
+    assert json.loads((lamps / "best.json").read_text())["extra"]["lamp_classes"] is True
+    lines = (lamps / "log.jsonl").read_text()
+    assert main(common + ["--out", str(lamps), "--epochs", "2", "--resume", str(lamps / "last.pt")]) == 2
+    assert "--lamp-classes" in capsys.readouterr().err and (lamps / "log.jsonl").read_text() == lines
+    for extra, problem in ((["--lamp-weight", "0.5"], "needs --lamp-classes"),
+                           (["--lamp-classes", "--lamp-weight", "0"], "(0, 100]"),
+                           (["--lamp-classes", "--lamp-weight", "x"], "give a number")):
+        bad = tmp_path / "bad"
+        assert main(common + ["--out", str(bad), "--epochs", "1"] + extra) == 2
+        assert problem in capsys.readouterr().err and not bad.exists()
