@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["main", "train", "task_metrics", "TrainConfig", "kind_sampling_weights", "draw_weights", "epoch_sampler",
+__all__ = ["main", "train", "task_metrics", "segmentation_confusion", "segmentation_iou", "IOU_CLASSES", "TrainConfig", "kind_sampling_weights", "draw_weights", "epoch_sampler",
            "dataset_kinds", "dataset_flags"]
 
 
@@ -63,6 +63,35 @@ def task_metrics(out: dict, batch: dict) -> dict[str, float]:
         "MAE_BR": float((out["brake"] - batch["brake"]).abs().sum()),
         "n": float(n),
     }
+
+
+IOU_CLASSES: dict[str, int] = {"road": 7, "vehicle": 10, "pedestrian": 4, "traffic_light": 18}
+"""Classes whose validation IoU is logged by name (CARLA tags): what the semantic depth cloud
+must hold for the planner to see the road, other road users and the lights."""
+
+
+def segmentation_confusion(scores: Any, labels: Any, n_classes: int = 23) -> np.ndarray:
+    """(n_classes, n_classes) pixel counts, row = label, column = the scores' argmax."""
+    import torch
+
+    pred = scores.argmax(dim=1)
+    lab = labels.clamp(0, n_classes - 1)
+    return torch.bincount((lab * n_classes + pred).flatten(), minlength=n_classes * n_classes).reshape(
+        n_classes, n_classes).numpy()
+
+
+def segmentation_iou(confusion: np.ndarray) -> dict[str, float]:
+    """``mIoU_SEG`` (mean IoU over the classes that have labelled pixels) and ``IoU_<name>`` for
+    :data:`IOU_CLASSES` (NaN where a class has no labelled pixel), from a confusion matrix."""
+    tp = np.diag(confusion).astype(np.float64)
+    labelled, predicted = confusion.sum(axis=1), confusion.sum(axis=0)
+    union = labelled + predicted - tp
+    iou = np.divide(tp, union, out=np.zeros_like(tp), where=union > 0)
+    present = labelled > 0
+    out = {"mIoU_SEG": float(iou[present].mean()) if present.any() else math.nan}
+    for name, c in IOU_CLASSES.items():
+        out[f"IoU_{name}"] = float(iou[c]) if present[c] else math.nan
+    return out
 
 
 def _forward(model, batch):
@@ -396,9 +425,11 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
 
 
 def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0) -> tuple[dict[str, float], dict[str, float]]:
-    """Mean task losses (the red light's by ``light_loss``, the lamp Dice's by ``lamp_weight``)
-    and the Table 3 metrics on a loader; with ``lamp_weight`` > 0 also the lit-lamp Dice per
-    colour over the whole loader (``Dice_lamp_red`` …)."""
+    """Mean task losses (the red light's by ``light_loss``, the lamp loss's by ``lamp_weight``)
+    and the Table 3 metrics on a loader, plus the segmentation's IoU over the whole loader
+    (:func:`segmentation_iou`: ``mIoU_SEG``, ``IoU_vehicle`` …; BCE_SEG alone hides a decoder
+    that never predicts the small classes); with ``lamp_weight`` > 0 also the lit-lamp Dice
+    per colour (``Dice_lamp_red`` …)."""
     import torch
 
     from letfuser_bench.lamps import LAMP_CLASSES
@@ -407,6 +438,7 @@ def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0) ->
     model.eval()
     sums = {t: 0.0 for t in TASKS}
     lamp_sums = np.zeros((2, len(LAMP_CLASSES)))  # Σ p·t, Σ p + Σ t per colour
+    confusion = np.zeros((23, 23), np.int64)
     msum: dict[str, float] = {}
     n_batches = 0
     with torch.inference_mode():
@@ -416,11 +448,13 @@ def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0) ->
                 sums[t] += float(v)
             if lamp_weight > 0.0:
                 lamp_sums = lamp_sums + _lamp_overlap(o["segmentation"], batch["semantics"], LAMP_CLASSES)
+            confusion += segmentation_confusion(o["segmentation"], batch["semantics"], o["segmentation"].shape[1])
             for k, v in task_metrics(o, batch).items():
                 msum[k] = msum.get(k, 0.0) + v
             n_batches += 1
     n = max(msum.get("n", 0.0), 1.0)
     metrics = {k: v / n for k, v in msum.items() if k != "n"}
+    metrics.update(segmentation_iou(confusion))
     if lamp_weight > 0.0:
         for j, colour in enumerate(LAMP_CLASSES):
             metrics[f"Dice_lamp_{colour}"] = float((2.0 * lamp_sums[0, j] + 1.0) / (lamp_sums[1, j] + 1.0))

@@ -134,7 +134,9 @@ def test_train_cli_checkpoints_and_resumes(tiny_set: Path, tmp_path: Path) -> No
     assert main(common + ["--epochs", "2", "--resume", str(out / "last.pt")]) == 0
     log = [json.loads(l) for l in (out / "log.jsonl").read_text().splitlines()]
     assert [r["epoch"] for r in log] == [1, 2]
-    assert set(log[-1]["metrics"]) == {"Acc_TL", "MAE_SP", "BCE_SEG", "MAE_WP", "MAE_ST", "MAE_TH", "MAE_BR"}
+    assert set(log[-1]["metrics"]) == {"Acc_TL", "MAE_SP", "BCE_SEG", "MAE_WP", "MAE_ST", "MAE_TH", "MAE_BR",
+                                       "mIoU_SEG", "IoU_road", "IoU_vehicle", "IoU_pedestrian", "IoU_traffic_light"}
+    assert 0.0 <= log[-1]["metrics"]["mIoU_SEG"] <= 1.0
     assert main(["--config", "huge", "--data", str(tiny_set)]) == 2
 
 
@@ -511,3 +513,45 @@ def test_train_cli_lamp_classes_are_logged_scored_and_kept_on_resume(tiny_set: P
         bad = tmp_path / "bad"
         assert main(common + ["--out", str(bad), "--epochs", "1"] + extra) == 2
         assert problem in capsys.readouterr().err and not bad.exists()
+
+
+def test_segmentation_iou_names_the_classes_a_decoder_never_predicts() -> None:
+    from letfuser_bench.train import segmentation_confusion, segmentation_iou
+
+    labels = torch.full((1, 4, 4), 7)  # road, with a 2x2 vehicle and one traffic-light pixel
+    labels[0, :2, :2] = 10
+    labels[0, 3, 3] = 18
+    exact = torch.zeros(1, 23, 4, 4).scatter_(1, labels.unsqueeze(1), 1.0)
+    iou = segmentation_iou(segmentation_confusion(exact, labels))
+    assert iou["mIoU_SEG"] == 1.0 and iou["IoU_vehicle"] == 1.0 and iou["IoU_traffic_light"] == 1.0
+    assert math.isnan(iou["IoU_pedestrian"])  # no pedestrian pixel: not counted in the mean either
+    road_only = torch.zeros(1, 23, 4, 4)
+    road_only[:, 7] = 1.0  # a decoder that paints everything road
+    iou = segmentation_iou(segmentation_confusion(road_only, labels))
+    assert iou["IoU_vehicle"] == 0.0 and iou["IoU_traffic_light"] == 0.0
+    assert iou["IoU_road"] == pytest.approx(11 / 16) and iou["mIoU_SEG"] == pytest.approx(11 / 48)
+
+
+def test_validate_cli_reproduces_the_training_log_and_names_bad_input(tiny_set: Path, tmp_path: Path,
+                                                                      capsys: pytest.CaptureFixture) -> None:
+    from letfuser_bench.train import main as train_main
+    from letfuser_bench.validate import main
+
+    run = tmp_path / "run"
+    assert train_main(["--config", "lite", "--data", str(tiny_set), "--out", str(run), "--epochs", "1",
+                       "--epoch-frames", "2", "--val-frames", "3", "--batch-size", "2", "--quiet"]) == 0
+    capsys.readouterr()
+    logged = json.loads((run / "log.jsonl").read_text().splitlines()[-1])
+    assert main([str(run / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "3", "--batch-size", "2",
+                 "--quiet"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["val_frames"] == 3 and out["val_total"] == pytest.approx(logged["val_total"], rel=1e-5)
+    for k, v in logged["metrics"].items():
+        assert out["metrics"][k] == pytest.approx(v, rel=1e-5, abs=1e-7, nan_ok=True), k
+    (tmp_path / "junk.safetensors").write_bytes(b"not a weights file")
+    for args, problem in (([str(tmp_path / "junk.safetensors"), "--data", str(tiny_set)], "junk.safetensors"),
+                          ([str(run / "best.safetensors"), "--data", str(tmp_path / "none")], "no such folder"),
+                          ([str(run / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "x"], "integers")):
+        assert main(args + ["--quiet"]) == 2
+        err = capsys.readouterr().err
+        assert problem in err and err.count("\n") == 1
