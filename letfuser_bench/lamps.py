@@ -93,7 +93,9 @@ def lamp_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 1.0) -> 
     The balanced BCE of colour c is the mean of −log p over the pixels labelled c plus the
     mean of −log(1 − p) over the others (the first term is 0 when the batch holds none), so
     the few lamp pixels weigh as much as the rest of the strip; its gradient on the logit,
-    ``p − 1`` at a lamp pixel, does not vanish where the sigmoid saturates. The Dice
+    ``p − 1`` at a lamp pixel, does not vanish where the sigmoid saturates (down to a logit
+    of about −69, where the log's clamp at 1e-30 stops it; negatives above 1 − 1e-7 are
+    clamped likewise). The Dice
     (:func:`lamp_dice_scores`) then trims what the balance lets spill over.
 
     ``prob`` (B, 23, H, W) sigmoid scores, ``labels`` (B, H, W) class ids.

@@ -77,7 +77,7 @@ def segmentation_confusion(scores: Any, labels: Any, n_classes: int = 23) -> np.
     pred = scores.argmax(dim=1)
     lab = labels.clamp(0, n_classes - 1)
     return torch.bincount((lab * n_classes + pred).flatten(), minlength=n_classes * n_classes).reshape(
-        n_classes, n_classes).numpy()
+        n_classes, n_classes).cpu().numpy()
 
 
 def segmentation_iou(confusion: np.ndarray) -> dict[str, float]:
@@ -309,6 +309,11 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
             raise ValueError(f"--resume {resume}: the checkpoint was trained {'with' if trained_lamps else 'without'} "
                              f"--lamp-classes; {'add' if trained_lamps else 'drop'} it to continue the run, or add "
                              f"--reset-best to start a new stage")
+        trained_weight = float(ckpt.get("lamp_weight", 0.0))
+        if lamp_classes and trained_lamps and trained_weight != lamp_weight and not reset_best:
+            raise ValueError(f"--resume {resume}: the checkpoint was trained with --lamp-weight {trained_weight:g} "
+                             f"(its best validation loss is on that scale); give --lamp-weight {trained_weight:g}, or "
+                             f"add --reset-best to start a new stage")
         trained_pool = str(ckpt.get("tls_pool", "avg"))  # checkpoints before the field all pool by avg
         if trained_pool != tls_pool:
             raise ValueError(f"--resume {resume}: the checkpoint's red-light head pools by {trained_pool}; "
@@ -393,13 +398,14 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         if improved:
             best, since_best = val_total, 0
             save_weights(model, out_dir / "best.safetensors", extra={"epoch": epoch + 1, "val_loss": val_total,
-                                                                     "metrics": metrics, "weighting": weighting,
-                                                                     "lamp_classes": lamp_classes})
+                                                                     "metrics": _json_numbers(metrics), "weighting": weighting,
+                                                                     "lamp_classes": lamp_classes,
+                                                                     "lamp_weight": lamp_weight})
         else:
             since_best += 1
         entry = {"epoch": epoch + 1, "train": train_losses, "val": val_losses, "val_total": val_total,
                  "weights": [float(w) for w in mtl.weights.detach()], "lr": opt.param_groups[0]["lr"],
-                 "metrics": metrics, "seconds": time.perf_counter() - t0, "best": best,
+                 "metrics": _json_numbers(metrics), "seconds": time.perf_counter() - t0, "best": best,
                  "train_frames": len(train_set), "epoch_frames": per_epoch, "val_frames": len(val_set),
                  "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
                  "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares,
@@ -412,7 +418,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                     "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
                     "since_best": since_best, "rng": torch.get_rng_state(), "speed_input": speed_input,
-                    "tls_pool": tls_pool, "lamp_classes": lamp_classes},
+                    "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight},
                    out_dir / "last.pt.tmp")
         os.replace(out_dir / "last.pt.tmp", out_dir / "last.pt")
         plot_curves(log_path, out_dir / "curves.png")
@@ -461,6 +467,11 @@ def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0) ->
     return {t: v / max(n_batches, 1) for t, v in sums.items()}, metrics
 
 
+def _json_numbers(metrics: dict[str, float]) -> dict[str, float | None]:
+    """``metrics`` with NaN (a class without labelled pixels) as None, so the JSON stays strict."""
+    return {k: None if isinstance(v, float) and math.isnan(v) else v for k, v in metrics.items()}
+
+
 def _lamp_overlap(prob: Any, labels: Any, classes: dict[str, int]) -> np.ndarray:
     """(2, colours): Σ p·t and Σ p + Σ t of each lamp class's scores against its labels."""
     out = np.zeros((2, len(classes)))
@@ -494,9 +505,10 @@ def plot_curves(log_path: Path, png: Path) -> None:
     for i, t in enumerate(rows[0]["train"]):
         ax[1].plot(ep, w[:, i], label=t)
     ax[1].set_title("task weights")
-    for k in rows[0]["metrics"]:
-        ax[2].plot(ep, [r["metrics"][k] for r in rows], label=k)
-    ax[2].set_title("validation metrics (Table 3)")
+    keys = list(dict.fromkeys(k for r in rows for k in r["metrics"]))  # a resumed stage may log other metrics
+    for k in keys:
+        ax[2].plot(ep, [math.nan if r["metrics"].get(k) is None else r["metrics"][k] for r in rows], label=k)
+    ax[2].set_title("validation metrics")
     ax[2].legend(fontsize=7)
     for a in ax:
         a.set_xlabel("epoch")
@@ -550,10 +562,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tls-pool", default="avg",
                     help="red-light head pooling of the stage-3 tokens: avg (paper) or max")
     ap.add_argument("--lamp-classes", action="store_true",
-                    help="relabel lit traffic-light lamps by colour in the segmentation target and add their Dice "
-                         "to the loss (not the paper)")
-    ap.add_argument("--lamp-weight", default="0.25",
-                    help="with --lamp-classes: weight in (0, 100] of the lit-lamp loss within the segmentation task")
+                    help="relabel lit traffic-light lamps by colour in the segmentation target and add a "
+                         "per-colour balanced BCE + Dice to the loss (not the paper)")
+    ap.add_argument("--lamp-weight", default=None,
+                    help="with --lamp-classes: weight in (0, 100] of the lit-lamp loss within the segmentation task "
+                         "(default 0.25)")
     ap.add_argument("--init", default=None,
                     help="start from this weights file (.safetensors) with a fresh optimiser (fine-tuning)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
@@ -586,11 +599,11 @@ def main(argv: list[str] | None = None) -> int:
                 span = "[0, 1000]" if zero_ok else "(0, 1000]"
                 raise ValueError(f"{flag} {text}: give a draw weight in {span} (1 = as recorded)")
             kind_weights[flag] = value
-        lamp_weight = _number("--lamp-weight", args.lamp_weight, float)
+        if args.lamp_weight is not None and not args.lamp_classes:
+            raise ValueError("--lamp-weight needs --lamp-classes (the lamp loss reads the lamp labels)")
+        lamp_weight = _number("--lamp-weight", args.lamp_weight or "0.25", float)
         if not (math.isfinite(lamp_weight) and 0.0 < lamp_weight <= 100.0):
             raise ValueError(f"--lamp-weight {args.lamp_weight}: give a weight in (0, 100]")
-        if args.lamp_weight != ap.get_default("lamp_weight") and not args.lamp_classes:
-            raise ValueError("--lamp-weight needs --lamp-classes (the lamp loss reads the lamp labels)")
         if epochs < 1 or bs < 1 or min(max_frames, workers, threads, epoch_frames, val_frames) < 0:
             raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --epoch-frames, --val-frames, "
                              "--workers, --threads >= 0")

@@ -8,8 +8,10 @@ Scores a network on the validation split that ``train`` uses (the town05 recordi
 losses are means of per-batch means, so give the run's ``--batch-size`` to match its log) and
 prints the validation losses and metrics as JSON: the paper's Table 3 (Acc_TL, MAE_SP,
 BCE_SEG, MAE_WP, MAE_ST, MAE_TH, MAE_BR) and the segmentation's IoU (``mIoU_SEG``,
-``IoU_road``, ``IoU_vehicle``, ``IoU_pedestrian``, ``IoU_traffic_light``). With the shipped
-file and ``--val-frames 600`` it reproduces the model card's epoch-24 row.
+``IoU_road``, ``IoU_vehicle``, ``IoU_pedestrian``, ``IoU_traffic_light``; null for a class
+without labelled pixels). A file trained with ``train --lamp-classes`` (its JSON sidecar says
+so) is scored on the relabelled lamps with its ``--lamp-weight``, as its run validated. With
+the shipped file and ``--val-frames 600`` it reproduces the model card's epoch-24 row.
 """
 from __future__ import annotations
 
@@ -33,10 +35,10 @@ def validate(weights: str, data: str, val_frames: int = 0, light_loss: str = "l1
     from tqdm import tqdm
 
     from agents.letfuser import build_model, load_weights
-    from agents.letfuser.weights import read_weights_config
+    from agents.letfuser.weights import read_weights_config, sidecar_path
     from letfuser_bench.dataset import LeTFuserDataset, route_folders
     from letfuser_bench.losses import LIGHT_LOSSES
-    from letfuser_bench.train import evaluate
+    from letfuser_bench.train import _json_numbers, evaluate
 
     if light_loss not in LIGHT_LOSSES:
         raise ValueError(f"--light-loss {light_loss!r}: valid are {', '.join(LIGHT_LOSSES)}")
@@ -46,14 +48,34 @@ def validate(weights: str, data: str, val_frames: int = 0, light_loss: str = "l1
                          f"python -m letfuser_bench.collect --towns town05 --out {data}")
     model = build_model(read_weights_config(weights))
     load_weights(model, weights)
-    val_set: Any = LeTFuserDataset(folders)
+    extra = _training_record(sidecar_path(weights))
+    lamp_classes = bool(extra.get("lamp_classes", False))
+    lamp_weight = float(extra.get("lamp_weight", 0.25)) if lamp_classes else 0.0
+    val_set: Any = LeTFuserDataset(folders, lamp_classes=lamp_classes)
     if val_frames and len(val_set) > val_frames:
         val_set = Subset(val_set, np.linspace(0, len(val_set) - 1, val_frames).round().astype(int).tolist())
     loader = DataLoader(val_set, batch_size=batch_size, shuffle=False)
     batches = tqdm(loader, desc="validate", disable=quiet, file=sys.stderr, dynamic_ncols=True, unit="batch")
-    losses, metrics = evaluate(model, batches, light_loss)
-    return {"weights": str(weights), "val_frames": len(val_set), "val": losses,
-            "val_total": sum(losses.values()), "metrics": metrics}
+    losses, metrics = evaluate(model, batches, light_loss, lamp_weight)
+    return {"weights": str(weights), "val_frames": len(val_set), "lamp_classes": lamp_classes, "val": losses,
+            "val_total": sum(losses.values()), "metrics": _json_numbers(metrics)}
+
+
+def _training_record(side: Path) -> dict[str, Any]:
+    """The ``extra`` of a weights file's JSON sidecar (``{}`` when it has none)."""
+    try:
+        extra = json.loads(side.read_text()).get("extra", {})
+    except (OSError, ValueError, AttributeError):
+        return {}
+    return extra if isinstance(extra, dict) else {}
+
+
+def _integer(flag: str, text: str) -> int:
+    """``int(text)``, or a ValueError that names the flag."""
+    try:
+        return int(text)
+    except ValueError:
+        raise ValueError(f"{flag} {text!r}: give an integer") from None
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -69,11 +91,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
     try:
-        try:
-            val_frames, threads, batch_size = int(args.val_frames), int(args.threads), int(args.batch_size)
-        except ValueError:
-            raise ValueError(f"--val-frames {args.val_frames!r}, --threads {args.threads!r} and --batch-size "
-                             f"{args.batch_size!r}: give integers") from None
+        val_frames, threads, batch_size = (_integer(f, t) for f, t in (
+            ("--val-frames", args.val_frames), ("--threads", args.threads), ("--batch-size", args.batch_size)))
         if val_frames < 0 or threads < 0 or batch_size < 1:
             raise ValueError("--val-frames and --threads must be >= 0, --batch-size >= 1")
         if not Path(args.data).is_dir():

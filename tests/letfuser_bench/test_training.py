@@ -507,7 +507,17 @@ def test_train_cli_lamp_classes_are_logged_scored_and_kept_on_resume(tiny_set: P
     lines = (lamps / "log.jsonl").read_text()
     assert main(common + ["--out", str(lamps), "--epochs", "2", "--resume", str(lamps / "last.pt")]) == 2
     assert "--lamp-classes" in capsys.readouterr().err and (lamps / "log.jsonl").read_text() == lines
+    assert main(common + ["--out", str(lamps), "--epochs", "2", "--resume", str(lamps / "last.pt"),
+                          "--lamp-classes"]) == 2  # the default weight, 0.25, is not the run's 1
+    assert "--lamp-weight 1" in capsys.readouterr().err and (lamps / "log.jsonl").read_text() == lines
+    from letfuser_bench.validate import main as validate_main
+
+    assert validate_main([str(lamps / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "2",
+                          "--batch-size", "2", "--quiet"]) == 0
+    scored = json.loads(capsys.readouterr().out)  # scored as the lamp run validated: relabelled, weight 1
+    assert scored["lamp_classes"] is True and scored["val_total"] == pytest.approx(entry["val_total"], rel=1e-5)
     for extra, problem in ((["--lamp-weight", "0.5"], "needs --lamp-classes"),
+                           (["--lamp-weight", "0.250"], "needs --lamp-classes"),
                            (["--lamp-classes", "--lamp-weight", "0"], "(0, 100]"),
                            (["--lamp-classes", "--lamp-weight", "x"], "give a number")):
         bad = tmp_path / "bad"
@@ -546,12 +556,12 @@ def test_validate_cli_reproduces_the_training_log_and_names_bad_input(tiny_set: 
                  "--quiet"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["val_frames"] == 3 and out["val_total"] == pytest.approx(logged["val_total"], rel=1e-5)
-    for k, v in logged["metrics"].items():
-        assert out["metrics"][k] == pytest.approx(v, rel=1e-5, abs=1e-7, nan_ok=True), k
+    for k, v in logged["metrics"].items():  # None: a class without labelled pixels (strict JSON, no NaN)
+        assert (out["metrics"][k] is None) if v is None else out["metrics"][k] == pytest.approx(v, rel=1e-5, abs=1e-7), k
     (tmp_path / "junk.safetensors").write_bytes(b"not a weights file")
     for args, problem in (([str(tmp_path / "junk.safetensors"), "--data", str(tiny_set)], "junk.safetensors"),
                           ([str(run / "best.safetensors"), "--data", str(tmp_path / "none")], "no such folder"),
-                          ([str(run / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "x"], "integers")):
+                          ([str(run / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "x"], "--val-frames 'x': give an integer")):
         assert main(args + ["--quiet"]) == 2
         err = capsys.readouterr().err
         assert problem in err and err.count("\n") == 1
