@@ -70,16 +70,9 @@ def _training_record(side: Path) -> dict[str, Any]:
     return extra if isinstance(extra, dict) else {}
 
 
-def _integer(flag: str, text: str) -> int:
-    """``int(text)``, or a ValueError that names the flag."""
-    try:
-        return int(text)
-    except ValueError:
-        raise ValueError(f"{flag} {text!r}: give an integer") from None
-
-
 def main(argv: list[str] | None = None) -> int:
     from agents.base import AgentInputError
+    from letfuser_bench.train import _number
 
     ap = argparse.ArgumentParser(prog="python -m letfuser_bench.validate", description=__doc__.splitlines()[0])
     ap.add_argument("weights", help="a LeTFuser .safetensors file (the shipped one, or RUN/best.safetensors)")
@@ -91,7 +84,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
     try:
-        val_frames, threads, batch_size = (_integer(f, t) for f, t in (
+        val_frames, threads, batch_size = (_number(f, t, int) for f, t in (
             ("--val-frames", args.val_frames), ("--threads", args.threads), ("--batch-size", args.batch_size)))
         if val_frames < 0 or threads < 0 or batch_size < 1:
             raise ValueError("--val-frames and --threads must be >= 0, --batch-size >= 1")
