@@ -10,6 +10,9 @@ by BCE on its logit: once the head saturates at a large negative logit, the sigm
 slope (≈ e^logit) leaves the L1 almost no gradient, and the head never fires again.
 ``lamp_weight`` > 0 (not the paper) adds a per-colour balanced BCE and Dice of the lit-lamp classes to the
 segmentation task (:mod:`letfuser_bench.lamps`).
+``seg_balance`` > 0 (not the paper) adds that multiple of a class-balanced BCE
+(:func:`balanced_segmentation_bce`) to the segmentation task: the code's BCE is a mean over
+every score, which the five large background classes dominate.
 
 Weightings:
 
@@ -36,7 +39,7 @@ import torch.nn.functional as F
 from letfuser_bench.lamps import lamp_loss
 
 __all__ = ["TASKS", "INITIAL_WEIGHTS", "LIGHT_LOSSES", "task_losses", "red_light_loss", "TaskWeighting",
-           "shared_parameters", "dice_loss", "segmentation_bce"]
+           "shared_parameters", "dice_loss", "segmentation_bce", "balanced_segmentation_bce"]
 
 TASKS: tuple[str, ...] = ("seg", "wp", "steer", "throttle", "brake", "red_light", "stop_sign", "speed")
 INITIAL_WEIGHTS: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0)
@@ -111,6 +114,78 @@ def segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 
     return per_sample.sum() / prob.numel() + dice
 
 
+def _class_counts(labels: torch.Tensor, n_classes: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """(pixels labelled c, pixels not labelled c) per class c, as float64 (C,) tensors."""
+    n_pos = torch.bincount(labels.clamp(0, n_classes - 1).flatten(), minlength=n_classes).double()
+    return n_pos, float(labels.numel()) - n_pos
+
+
+def _balanced_weights(labels: torch.Tensor, n_classes: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Per-class weights of a positive and of a negative score: 1 / (C · n⁺_c) and 1 / (C · n⁻_c)
+    (0 for a class without positives, or without negatives)."""
+    n_pos, n_neg = _class_counts(labels, n_classes)
+    w_pos = torch.where(n_pos > 0, 1.0 / (n_classes * n_pos.clamp_min(1.0)), 0.0)
+    w_neg = torch.where(n_neg > 0, 1.0 / (n_classes * n_neg.clamp_min(1.0)), 0.0)
+    return w_pos, w_neg
+
+
+class _BalancedSegmentationBCE(torch.autograd.Function):
+    """:func:`balanced_segmentation_bce` with a hand-written backward (one pass over the scores)."""
+
+    @staticmethod
+    def forward(ctx, prob: torch.Tensor, labels: torch.Tensor, eps: float) -> torch.Tensor:
+        n_classes = prob.shape[1]
+        w_pos, w_neg = (w.to(prob.dtype) for w in _balanced_weights(labels, n_classes))
+        p = prob.clamp(eps, 1.0 - eps)
+        lab = labels.clamp(0, n_classes - 1).unsqueeze(1)
+        p_true = p.gather(1, lab)
+        # Σ_c w⁻_c Σ_{t=0} −log(1 − p) = Σ_c w⁻_c (Σ_all − Σ_{t=1}) −log(1 − p)
+        neg_all = -torch.log1p(-p).sum(dim=(0, 2, 3), dtype=torch.float64)  # float64: neg_true nearly cancels it
+        flat = lab.flatten()
+        neg_true = torch.bincount(flat, weights=-torch.log1p(-p_true).flatten().double(), minlength=n_classes)
+        pos_true = torch.bincount(flat, weights=-torch.log(p_true).flatten().double(), minlength=n_classes)
+        loss = (w_neg.double() * (neg_all - neg_true)).sum() + (w_pos.double() * pos_true).sum()
+        ctx.save_for_backward(prob, lab, p_true, w_pos, w_neg)
+        ctx.eps = eps
+        return loss.to(prob.dtype)
+
+    @staticmethod
+    def backward(ctx, grad_out: torch.Tensor):
+        prob, lab, p_true, w_pos, w_neg = ctx.saved_tensors
+        eps = ctx.eps
+        # a negative score: w⁻_c / (1 − p); the true class's: −w⁺_c / p
+        grad = torch.rsub(prob.clamp(eps, 1.0 - eps), 1.0).reciprocal_().mul_(w_neg.view(1, -1, 1, 1))
+        grad.scatter_(1, lab, p_true.reciprocal().mul_(-w_pos[lab]))
+        grad.masked_fill_((prob - 0.5).abs_() > 0.5 - eps, 0.0)
+        return grad.mul_(grad_out), None, None
+
+
+def balanced_segmentation_bce(prob: torch.Tensor, labels: torch.Tensor, eps: float = 1e-6,
+                              twice_differentiable: bool = False) -> torch.Tensor:
+    """Class-balanced BCE of sigmoid scores against the one-hot map of ``labels`` (not the paper).
+
+    The mean over the C classes of (mean −log p over the batch's pixels of class c, 0 when it has
+    none) + (mean −log(1 − p) over the other pixels), scores clamped to [eps, 1 − eps]. Each class
+    weighs the same whatever its share of the pixels, so a vehicle (10 % of the pixels) or a
+    traffic light (0.25 %) pulls as hard as the road; on the logit the pull at a pixel of class c is
+    ``(p − 1) / (C n⁺_c)``, which does not vanish where the sigmoid saturates (down to p = eps,
+    where the clamp stops it).
+
+    ``prob`` (B, C, H, W) sigmoid scores, ``labels`` (B, H, W) class ids (values outside 0..C−1
+    fold to the nearest, as in :func:`segmentation_bce`). ``twice_differentiable`` builds the
+    same value from autograd operations (for ``mgn``'s second-order step).
+    """
+    if not twice_differentiable:
+        return _BalancedSegmentationBCE.apply(prob, labels, eps)
+    n_classes = prob.shape[1]
+    w_pos, w_neg = (w.to(prob.dtype) for w in _balanced_weights(labels, n_classes))
+    p = prob.clamp(eps, 1.0 - eps)
+    target = F.one_hot(labels.clamp(0, n_classes - 1), n_classes).permute(0, 3, 1, 2).to(prob.dtype)
+    per_score = -(target * torch.log(p) * w_pos.view(1, -1, 1, 1)
+                  + (1.0 - target) * torch.log1p(-p) * w_neg.view(1, -1, 1, 1))
+    return per_score.sum()
+
+
 def red_light_loss(out: dict[str, torch.Tensor], label: torch.Tensor, kind: str = "l1") -> torch.Tensor:
     """The red-light head's loss: L1 on the probability (``"l1"``, the paper) or BCE on the
     logit (``"bce"``, whose gradient ``sigmoid(logit) − label`` does not vanish when the head
@@ -124,17 +199,21 @@ def red_light_loss(out: dict[str, torch.Tensor], label: torch.Tensor, kind: str 
 
 def task_losses(out: dict[str, torch.Tensor], batch: dict[str, torch.Tensor],
                 twice_differentiable: bool = False, light_loss: str = "l1",
-                lamp_weight: float = 0.0) -> dict[str, torch.Tensor]:
+                lamp_weight: float = 0.0, seg_balance: float = 0.0) -> dict[str, torch.Tensor]:
     """The eight task losses (unweighted) of one batch (see :func:`segmentation_loss` and
     :func:`red_light_loss`).
 
     ``lamp_weight`` > 0 (not the paper) adds that multiple of the per-colour lit-lamp loss
     (:func:`letfuser_bench.lamps.lamp_loss`) to the segmentation task, for labels
-    relabelled with :func:`letfuser_bench.lamps.lamp_labels`.
+    relabelled with :func:`letfuser_bench.lamps.lamp_labels`. ``seg_balance`` > 0 (not the paper)
+    adds that multiple of :func:`balanced_segmentation_bce` to it.
     """
     seg = segmentation_loss(out["segmentation"], batch["semantics"], twice_differentiable=twice_differentiable)
     if lamp_weight > 0.0:
         seg = seg + lamp_weight * lamp_loss(out["segmentation"], batch["semantics"])
+    if seg_balance > 0.0:
+        seg = seg + seg_balance * balanced_segmentation_bce(out["segmentation"], batch["semantics"],
+                                                            twice_differentiable=twice_differentiable)
     return {
         "seg": seg,
         "wp": F.l1_loss(out["waypoints"], batch["waypoints"]),

@@ -4,7 +4,7 @@
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
         [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
         [--light-weight L] [--turn-weight T] [--red-start-weight R] [--light-loss l1|bce] [--tls-pool avg|max]
-        [--lamp-classes [--lamp-weight W]] [--init WEIGHTS]
+        [--lamp-classes [--lamp-weight W]] [--seg-balance W] [--model-options JSON] [--init WEIGHTS]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -182,9 +182,13 @@ def _load_checkpoint(path: str) -> dict[str, Any]:
     return ckpt
 
 
-def _init_from(model: Any, path: str) -> list[str]:
-    """Load a weights file's tensors into ``model`` (they must fit it exactly); returns the
-    config fields in which the file's network differs (fields without tensors)."""
+def _init_from(model: Any, path: str, partial_fields: tuple[str, ...] = ()) -> tuple[list[str], list[str]]:
+    """Load a weights file's tensors into ``model``; returns (the config fields in which the
+    file's network differs, the names of the model's tensors left at their fresh initialisation).
+
+    The tensors must fit the model exactly unless ``partial_fields`` names the config fields
+    that ``--model-options`` replaced: then the file's config may differ in those fields only,
+    every tensor whose name and shape match is loaded and the rest keep their initialisation."""
     from agents.letfuser.config import config_diff
     from agents.letfuser.weights import WeightsError, read_weights
 
@@ -192,13 +196,25 @@ def _init_from(model: Any, path: str) -> list[str]:
         tensors, file_cfg = read_weights(path)
     except WeightsError as exc:
         raise ValueError(f"--init: {exc}") from None
+    changes = config_diff(file_cfg, model.config) if file_cfg is not None else []
+    if partial_fields:
+        own = model.state_dict()
+        fitting = {k: v for k, v in tensors.items() if k in own and tuple(own[k].shape) == tuple(v.shape)}
+        allowed = set(partial_fields) | {"speed_input", "tls_pool"}
+        foreign = [c for c in changes if c.split(":")[0].split(".")[0] not in allowed]
+        if file_cfg is None or foreign or not fitting:
+            why = f"it differs in {foreign[0].split(':')[0]}" if foreign else "no tensor fits"
+            raise ValueError(f"--init {path}: {why}, beyond the --model-options fields; give a weights file of the "
+                             f"same --config, which --model-options change only in the fields they name")
+        model.load_state_dict(fitting, strict=False)
+        return changes, sorted(k for k in own if k not in fitting)
     try:
         model.load_state_dict(tensors, strict=True)
     except RuntimeError as exc:
         first = str(exc).strip().splitlines()[1:2] or [str(exc)[:200]]
         raise ValueError(f"--init {path}: its tensors do not fit a {model.config.name!r} network ({first[0].strip()}); "
-                         f"give a weights file trained with the same --config") from None
-    return config_diff(file_cfg, model.config) if file_cfg is not None else []
+                         f"give a weights file trained with the same --config and --model-options") from None
+    return changes, []
 
 
 def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn", resume: str | None = None,
@@ -208,7 +224,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
           speed_input: bool = True, reset_best: bool = False, light_weight: float = 1.0,
           turn_weight: float = 1.0, light_loss: str = "l1", init: str | None = None,
           tls_pool: str = "avg", red_start_weight: float = 1.0, lamp_classes: bool = False,
-          lamp_weight: float = 0.25) -> dict[str, Any]:
+          lamp_weight: float = 0.25, seg_balance: float = 0.0,
+          model_options: dict[str, Any] | None = None) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -276,6 +293,17 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     so the network must tell a red lamp from a green one; the semantic depth cloud, built
     from the predicted classes, then carries each colour to the planner. The validation
     metrics gain ``Dice_lamp_red``, ``Dice_lamp_yellow`` and ``Dice_lamp_green``.
+
+    ``seg_balance`` > 0 (not the paper; 0 is the code) adds that multiple of a class-balanced
+    BCE (:func:`letfuser_bench.losses.balanced_segmentation_bce`) to the segmentation task, in
+    training and validation alike: under the code's BCE + Dice, a mean over every pixel and
+    class, the shipped network learnt only the five large background classes (IoU of vehicles,
+    pedestrians and traffic lights 0), so its semantic depth cloud holds no other road user.
+
+    ``model_options`` replace fields of the named config (as an agent config's
+    ``"model_options"``, e.g. ``{"decoder_channels": [64, 32, 16, 8], "final_channels": 8}``); the
+    weights file records the whole config. With ``init``, the tensors whose shapes the options
+    change start fresh and the log lists them (``init_fresh``).
     """
     import torch
     from torch.utils.data import DataLoader, Subset
@@ -296,6 +324,12 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         raise ValueError("--reset-best needs --resume CKPT (the checkpoint to start the new stage from)")
     if speed_input is False and speed_dropout > 0.0:
         raise ValueError("--speed-dropout has no effect with --no-speed-input (the network never sees the speed)")
+    model_options = json.loads(json.dumps(model_options or {}))  # as JSON holds it (lists), like last.pt's
+    own_flags = {"name": "--config", "speed_input": "--no-speed-input", "tls_pool": "--tls-pool"}
+    clash = sorted(set(model_options) & set(own_flags))
+    if clash:
+        raise ValueError(f"--model-options: set {', '.join(clash)} with its own flag "
+                         f"({', '.join(own_flags[k] for k in clash)})")
     ckpt = _load_checkpoint(resume) if resume else None
     if ckpt is not None:
         trained_with = bool(ckpt.get("speed_input", True))  # checkpoints before the flag all read the speed
@@ -314,13 +348,26 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
             raise ValueError(f"--resume {resume}: the checkpoint was trained with --lamp-weight {trained_weight:g} "
                              f"(its best validation loss is on that scale); give --lamp-weight {trained_weight:g}, or "
                              f"add --reset-best to start a new stage")
+        trained_balance = float(ckpt.get("seg_balance", 0.0))  # checkpoints before the flag had none
+        if trained_balance != seg_balance and not reset_best:
+            raise ValueError(f"--resume {resume}: the checkpoint was trained with --seg-balance {trained_balance:g} "
+                             f"(its best validation loss is on that scale); give --seg-balance {trained_balance:g}, "
+                             f"or add --reset-best to start a new stage")
+        trained_options = dict(ckpt.get("model_options", {}))
+        if trained_options != dict(model_options or {}):
+            raise ValueError(f"--resume {resume}: the checkpoint's network was built with --model-options "
+                             f"'{json.dumps(trained_options)}'; give the same to continue it")
         trained_pool = str(ckpt.get("tls_pool", "avg"))  # checkpoints before the field all pool by avg
         if trained_pool != tls_pool:
             raise ValueError(f"--resume {resume}: the checkpoint's red-light head pools by {trained_pool}; "
                              f"give --tls-pool {trained_pool} to continue it")
     torch.manual_seed(seed)
-    model = build_model(config, speed_input=speed_input, tls_pool=tls_pool)
-    init_changes = _init_from(model, init) if init else []
+    try:
+        model = build_model(config, speed_input=speed_input, tls_pool=tls_pool, **model_options)
+    except (TypeError, ValueError, ArithmeticError, IndexError, RuntimeError) as exc:
+        raise ValueError(f"--model-options {json.dumps(model_options)}: {exc}; give fields of "
+                         f"agents.letfuser.config.LeTFuserConfig with valid values") from None
+    init_changes, init_fresh = _init_from(model, init, tuple(model_options)) if init else ([], [])
     rng = np.random.default_rng(seed)
     out_dir = Path(out)
     train_folders = route_folders(data, exclude={"town05"})
@@ -381,7 +428,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 batch["speed"] = batch["speed"].masked_fill(hide[:, None], 0.0)
             out_ = _forward(model, batch)
             losses = task_losses(out_, batch, twice_differentiable=weighting == "mgn" and b == n_batches - 1,
-                                 light_loss=light_loss, lamp_weight=lamp_weight)
+                                 light_loss=light_loss, lamp_weight=lamp_weight, seg_balance=seg_balance)
             total = mtl.total(losses)
             opt.zero_grad()
             total.backward(retain_graph=weighting != "none")
@@ -391,7 +438,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 sums[t] += float(losses[t].detach())
             bar.set_postfix_str(f"loss {float(total.detach()):.3f}")
         train_losses = {t: v / max(n_batches, 1) for t, v in sums.items()}
-        val_losses, metrics = evaluate(model, val_loader, light_loss, lamp_weight)
+        val_losses, metrics = evaluate(model, val_loader, light_loss, lamp_weight, seg_balance)
         val_total = sum(val_losses.values())
         sched.step(val_total)
         improved = val_total < best - 1e-9
@@ -400,7 +447,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
             save_weights(model, out_dir / "best.safetensors", extra={"epoch": epoch + 1, "val_loss": val_total,
                                                                      "metrics": _json_numbers(metrics), "weighting": weighting,
                                                                      "lamp_classes": lamp_classes,
-                                                                     "lamp_weight": lamp_weight})
+                                                                     "lamp_weight": lamp_weight,
+                                                                     "seg_balance": seg_balance})
         else:
             since_best += 1
         entry = {"epoch": epoch + 1, "train": train_losses, "val": val_losses, "val_total": val_total,
@@ -412,13 +460,15 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "light_weight": light_weight, "turn_weight": turn_weight, "red_start_weight": red_start_weight,
                  "flag_shares": flag_shares,
                  "speed_input": speed_input, "light_loss": light_loss, "init": init, "init_changes": init_changes,
-                 "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight}
+                 "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight,
+                 "seg_balance": seg_balance, "model_options": model_options, "init_fresh": init_fresh}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                     "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
                     "since_best": since_best, "rng": torch.get_rng_state(), "speed_input": speed_input,
-                    "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight},
+                    "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight,
+                    "seg_balance": seg_balance, "model_options": model_options},
                    out_dir / "last.pt.tmp")
         os.replace(out_dir / "last.pt.tmp", out_dir / "last.pt")
         plot_curves(log_path, out_dir / "curves.png")
@@ -430,8 +480,10 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     return entry
 
 
-def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0) -> tuple[dict[str, float], dict[str, float]]:
-    """Mean task losses (the red light's by ``light_loss``, the lamp loss's by ``lamp_weight``)
+def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0,
+             seg_balance: float = 0.0) -> tuple[dict[str, float], dict[str, float]]:
+    """Mean task losses (the red light's by ``light_loss``, the lamp loss's by ``lamp_weight``,
+    the segmentation's with ``seg_balance`` times the class-balanced BCE)
     and the Table 3 metrics on a loader, plus the segmentation's IoU over the whole loader
     (:func:`segmentation_iou`: ``mIoU_SEG``, ``IoU_vehicle`` …; BCE_SEG alone hides a decoder
     that never predicts the small classes); with ``lamp_weight`` > 0 also the lit-lamp Dice
@@ -450,7 +502,8 @@ def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0) ->
     with torch.inference_mode():
         for batch in loader:
             o = _forward(model, batch)
-            for t, v in task_losses(o, batch, light_loss=light_loss, lamp_weight=lamp_weight).items():
+            for t, v in task_losses(o, batch, light_loss=light_loss, lamp_weight=lamp_weight,
+                                    seg_balance=seg_balance).items():
                 sums[t] += float(v)
             if lamp_weight > 0.0:
                 lamp_sums = lamp_sums + _lamp_overlap(o["segmentation"], batch["semantics"], LAMP_CLASSES)
@@ -567,6 +620,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--lamp-weight", default=None,
                     help="with --lamp-classes: weight in (0, 100] of the lit-lamp loss within the segmentation task "
                          "(default 0.25)")
+    ap.add_argument("--seg-balance", default="0",
+                    help="weight in [0, 100] of a class-balanced BCE added to the segmentation loss, so the small "
+                         "classes (vehicles, pedestrians, lights) weigh as much as the road (paper: 0)")
+    ap.add_argument("--model-options", default="{}",
+                    help='JSON object of config fields to replace, as in an agent config\'s "model_options" '
+                         '(e.g. \'{"decoder_channels": [64, 32, 16, 8], "final_channels": 8}\'; the speed input '
+                         'and the red-light pooling have their own flags)')
     ap.add_argument("--init", default=None,
                     help="start from this weights file (.safetensors) with a fresh optimiser (fine-tuning)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
@@ -604,6 +664,16 @@ def main(argv: list[str] | None = None) -> int:
         lamp_weight = _number("--lamp-weight", args.lamp_weight or "0.25", float)
         if not (math.isfinite(lamp_weight) and 0.0 < lamp_weight <= 100.0):
             raise ValueError(f"--lamp-weight {args.lamp_weight}: give a weight in (0, 100]")
+        try:
+            model_options = json.loads(args.model_options)
+        except ValueError:
+            model_options = None
+        if not isinstance(model_options, dict):
+            raise ValueError(f"--model-options {args.model_options!r}: give a JSON object, e.g. "
+                             f"'{{\"final_channels\": 8}}'")
+        seg_balance = _number("--seg-balance", args.seg_balance, float)
+        if not (math.isfinite(seg_balance) and 0.0 <= seg_balance <= 100.0):
+            raise ValueError(f"--seg-balance {args.seg_balance}: give a weight in [0, 100] (0 = the paper's loss)")
         if epochs < 1 or bs < 1 or min(max_frames, workers, threads, epoch_frames, val_frames) < 0:
             raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --epoch-frames, --val-frames, "
                              "--workers, --threads >= 0")
@@ -632,7 +702,7 @@ def main(argv: list[str] | None = None) -> int:
                       turn_weight=kind_weights["--turn-weight"], light_loss=args.light_loss, init=args.init,
                       red_start_weight=kind_weights["--red-start-weight"],
                       tls_pool=args.tls_pool, lamp_classes=args.lamp_classes,
-                      lamp_weight=lamp_weight)
+                      lamp_weight=lamp_weight, seg_balance=seg_balance, model_options=model_options)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

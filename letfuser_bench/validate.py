@@ -10,7 +10,8 @@ prints the validation losses and metrics as JSON: the paper's Table 3 (Acc_TL, M
 BCE_SEG, MAE_WP, MAE_ST, MAE_TH, MAE_BR) and the segmentation's IoU (``mIoU_SEG``,
 ``IoU_road``, ``IoU_vehicle``, ``IoU_pedestrian``, ``IoU_traffic_light``; null for a class
 without labelled pixels). A file trained with ``train --lamp-classes`` (its JSON sidecar says
-so) is scored on the relabelled lamps with its ``--lamp-weight``, as its run validated. With
+so) is scored on the relabelled lamps with its ``--lamp-weight``, and one trained with
+``--seg-balance W`` with that term, as its run validated. With
 the shipped file and ``--val-frames 600`` it reproduces the model card's epoch-24 row.
 """
 from __future__ import annotations
@@ -51,13 +52,15 @@ def validate(weights: str, data: str, val_frames: int = 0, light_loss: str = "l1
     extra = _training_record(sidecar_path(weights))
     lamp_classes = bool(extra.get("lamp_classes", False))
     lamp_weight = float(extra.get("lamp_weight", 0.25)) if lamp_classes else 0.0
+    seg_balance = float(extra.get("seg_balance", 0.0))
     val_set: Any = LeTFuserDataset(folders, lamp_classes=lamp_classes)
     if val_frames and len(val_set) > val_frames:
         val_set = Subset(val_set, np.linspace(0, len(val_set) - 1, val_frames).round().astype(int).tolist())
     loader = DataLoader(val_set, batch_size=batch_size, shuffle=False)
     batches = tqdm(loader, desc="validate", disable=quiet, file=sys.stderr, dynamic_ncols=True, unit="batch")
-    losses, metrics = evaluate(model, batches, light_loss, lamp_weight)
-    return {"weights": str(weights), "val_frames": len(val_set), "lamp_classes": lamp_classes, "val": losses,
+    losses, metrics = evaluate(model, batches, light_loss, lamp_weight, seg_balance)
+    return {"weights": str(weights), "val_frames": len(val_set), "lamp_classes": lamp_classes,
+            "seg_balance": seg_balance, "val": losses,
             "val_total": sum(losses.values()), "metrics": _json_numbers(metrics)}
 
 

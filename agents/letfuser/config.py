@@ -304,6 +304,14 @@ class LeTFuserConfig:
         """Raise ``ValueError`` if the sizes cannot fit together."""
         if self.tls_pool not in ("avg", "max"):
             raise ValueError(f"tls_pool {self.tls_pool!r}: valid are 'avg' (the paper), 'max'")
+        if self.decoder_channels is not None and not (
+                len(self.decoder_channels) == 4 and all(isinstance(c, int) and c >= 1 for c in self.decoder_channels)):
+            raise ValueError(f"decoder_channels {list(self.decoder_channels)!r}: give 4 positive integers, "
+                             f"e.g. [64, 32, 16, 16]")
+        for key in ("final_channels", "down_channels", "down_stride", "down_kernel"):
+            value = getattr(self, key)
+            if value is not None and not (isinstance(value, int) and value >= 1):
+                raise ValueError(f"{key} {value!r}: give a positive integer")
         if self.rgb_encoder == "cvt":
             if len(self.cvt_stages) != 3:
                 raise ValueError("CvT needs exactly 3 stages")
@@ -451,7 +459,17 @@ def named_config(
     if include_unused_sdc_stages:
         cfg = replace(cfg, sdc_effnet=replace(cfg.sdc_effnet, include_unused=True))
     if overrides:
-        cfg = replace(cfg, **overrides)
+        settable = {f.name for f in fields(cfg)} - {"name"}
+        unknown = sorted(set(overrides) - settable)
+        if unknown:
+            raise ValueError(f"unknown LeTFuserConfig field(s) {unknown}; valid: {', '.join(sorted(settable))}")
+        nested = sorted(k for k, v in overrides.items() if isinstance(v, dict) or is_dataclass(getattr(cfg, k))
+                        or (isinstance(getattr(cfg, k), tuple) and any(is_dataclass(x) for x in getattr(cfg, k))))
+        if nested:
+            raise ValueError(f"{', '.join(nested)}: nested configs cannot be replaced by options "
+                             f"(only sdc, as a dict of SDCConfig fields); use a config object")
+        # JSON gives lists; the config holds tuples (hashable, and equal to a named config's)
+        cfg = replace(cfg, **{k: tuple(v) if isinstance(v, list) else v for k, v in overrides.items()})
     cfg.validate()
     return cfg
 

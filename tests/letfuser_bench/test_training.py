@@ -565,3 +565,136 @@ def test_validate_cli_reproduces_the_training_log_and_names_bad_input(tiny_set: 
         assert main(args + ["--quiet"]) == 2
         err = capsys.readouterr().err
         assert problem in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("twice", [False, True])
+def test_balanced_segmentation_bce_is_the_class_mean_of_balanced_terms(twice: bool) -> None:
+    """Value: mean over classes of (mean −log p on its pixels) + (mean −log(1 − p) off them); a
+    class absent from the batch adds its negative term only. Gradient: autograd's of that value."""
+    from letfuser_bench.losses import balanced_segmentation_bce
+
+    torch.manual_seed(1)
+    p = torch.rand(2, 5, 6, 10, dtype=torch.float64) * 0.98 + 0.01
+    p[0, 1, 0, 0], p[1, 2, 3, 4] = 0.0, 1.0  # outside the clamp: no gradient
+    labels = torch.randint(0, 4, (2, 6, 10))  # class 4 never occurs
+    ref_p = p.clone().requires_grad_()
+    clamped = ref_p.clamp(1e-6, 1 - 1e-6)
+    terms = []
+    for c in range(5):
+        on, pc = labels == c, clamped[:, c]
+        pos = -torch.log(pc[on]).mean() if on.any() else torch.zeros((), dtype=torch.float64)
+        terms.append(pos - torch.log1p(-pc[~on]).mean())
+    ref = torch.stack(terms).mean()
+    (2.5 * ref).backward()
+    ours_p = p.clone().requires_grad_()
+    ours = balanced_segmentation_bce(ours_p, labels, twice_differentiable=twice)
+    (2.5 * ours).backward()
+    assert float(ours.detach()) == pytest.approx(float(ref.detach()), rel=1e-12)
+    assert torch.allclose(ours_p.grad, ref_p.grad, rtol=1e-10, atol=1e-14)
+    assert ours_p.grad[0, 1, 0, 0] == 0.0 and ours_p.grad[1, 2, 3, 4] == 0.0
+
+
+def test_balanced_bce_pulls_a_small_class_as_hard_as_the_road() -> None:
+    """On a strip that is 99 % road and 1 % vehicle, with every score at 0.1, the code's BCE pulls
+    the vehicle logits up 99 times less in all than the road logits; the balanced BCE pulls them
+    equally (the reason for ``--seg-balance``)."""
+    from letfuser_bench.losses import balanced_segmentation_bce, segmentation_loss
+
+    labels = torch.full((1, 10, 100), 1)
+    labels[0, :, :1] = 10  # the vehicle column: 10 of 1000 pixels
+    pulls = {}
+    for name, loss in (("code", segmentation_loss), ("balanced", balanced_segmentation_bce)):
+        logit = torch.full((1, 23, 10, 100), math.log(0.1 / 0.9), dtype=torch.float64, requires_grad=True)
+        loss(logit.sigmoid(), labels).backward()
+        g = logit.grad[0]
+        pulls[name] = (float(-g[10][labels[0] == 10].sum()), float(-g[1][labels[0] == 1].sum()))
+    vehicle, road = pulls["code"]
+    assert vehicle > 0 and road / vehicle > 50
+    vehicle, road = pulls["balanced"]
+    assert vehicle == pytest.approx(road, rel=1e-9) and vehicle == pytest.approx(0.9 / 23, rel=1e-9)
+
+
+def test_train_cli_seg_balance_is_logged_scored_and_kept_on_resume(tiny_set: Path, tmp_path: Path,
+                                                                   capsys: pytest.CaptureFixture) -> None:
+    from letfuser_bench.train import main
+    from letfuser_bench.validate import main as validate_main
+
+    plain, balanced = tmp_path / "plain", tmp_path / "balanced"
+    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "2", "--val-frames", "2",
+              "--batch-size", "2", "--quiet"]
+    assert main(common + ["--out", str(plain), "--epochs", "1"]) == 0
+    assert main(common + ["--out", str(balanced), "--epochs", "1", "--seg-balance", "0.5"]) == 0
+    base = json.loads((plain / "log.jsonl").read_text().splitlines()[-1])
+    entry = json.loads((balanced / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["seg_balance"] == 0.5 and base["seg_balance"] == 0.0
+    # the same first epoch (same seed) but for the added term: the untrained decoder's balanced BCE is > 1
+    assert entry["val"]["seg"] > base["val"]["seg"] + 0.5
+    assert json.loads((balanced / "best.json").read_text())["extra"]["seg_balance"] == 0.5
+    capsys.readouterr()
+    assert validate_main([str(balanced / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "2",
+                          "--batch-size", "2", "--quiet"]) == 0
+    scored = json.loads(capsys.readouterr().out)  # scored with the run's own segmentation term
+    assert scored["seg_balance"] == 0.5 and scored["val_total"] == pytest.approx(entry["val_total"], rel=1e-5)
+    lines = (balanced / "log.jsonl").read_text()
+    assert main(common + ["--out", str(balanced), "--epochs", "2", "--resume", str(balanced / "last.pt")]) == 2
+    assert "--seg-balance 0.5" in capsys.readouterr().err and (balanced / "log.jsonl").read_text() == lines
+    assert main(common + ["--out", str(balanced), "--epochs", "2", "--resume", str(balanced / "last.pt"),
+                          "--seg-balance", "0.5"]) == 0
+    assert len((balanced / "log.jsonl").read_text().splitlines()) == 2
+    for value, problem in (("-1", "[0, 100]"), ("nan", "[0, 100]"), ("heavy", "give a number")):
+        bad = tmp_path / "bad"
+        assert main(common + ["--out", str(bad), "--epochs", "1", "--seg-balance", value]) == 2
+        err = capsys.readouterr().err
+        assert problem in err and err.count("\n") == 1 and not bad.exists()
+
+
+def test_train_cli_model_options_widen_the_decoder_from_a_weights_file(tiny_set: Path, tmp_path: Path,
+                                                                       capsys: pytest.CaptureFixture) -> None:
+    """``--model-options`` builds another network; ``--init`` loads every tensor that still fits,
+    leaves the rest fresh and lists them; the weights file records the config, so it loads as is."""
+    from agents.letfuser import build_model
+    from agents.letfuser.weights import load_weights, read_weights_config, save_weights
+    from letfuser_bench.train import main
+
+    first, wide = tmp_path / "first", tmp_path / "wide"
+    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "2", "--val-frames", "2",
+              "--batch-size", "2", "--quiet"]
+    options = '{"decoder_channels": [64, 32, 16, 8], "final_channels": 8}'
+    assert main(common + ["--out", str(first), "--epochs", "1"]) == 0
+    assert main(common + ["--out", str(wide), "--epochs", "1", "--lr", "1e-9", "--model-options", options,
+                          "--init", str(first / "best.safetensors")]) == 0
+    entry = json.loads((wide / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["model_options"] == {"decoder_channels": [64, 32, 16, 8], "final_channels": 8}
+    fresh = set(entry["init_fresh"])
+    assert fresh and all(k.split(".")[0] in ("conv1_ss_f", "conv0_ss_f", "final_ss_f") for k in fresh)
+    assert any(k.startswith("final_ss_f") for k in fresh) and not any(k.startswith("conv3_ss_f") for k in fresh)
+    cfg = read_weights_config(wide / "best.safetensors")
+    assert cfg.decoder_channels == (64, 32, 16, 8) and cfg.final_width == 8
+    tuned = dict(load_weights(build_model(cfg), wide / "best.safetensors").named_parameters())
+    start = dict(load_weights(build_model("lite"), first / "best.safetensors").named_parameters())
+    kept = [k for k in start if k not in fresh]
+    assert kept and max(float((tuned[k] - start[k]).detach().abs().max()) for k in kept) < 1e-5
+    assert build_model("lite", decoder_channels=[64, 32, 16, 8], final_channels=8).config == cfg  # as an agent builds it
+    capsys.readouterr()
+    lines = (wide / "log.jsonl").read_text()
+    assert main(common + ["--out", str(wide), "--epochs", "2", "--resume", str(wide / "last.pt")]) == 2
+    assert "--model-options" in capsys.readouterr().err and (wide / "log.jsonl").read_text() == lines
+    assert main(common + ["--out", str(wide), "--epochs", "2", "--resume", str(wide / "last.pt"),
+                          "--model-options", options]) == 0
+    assert len((wide / "log.jsonl").read_text().splitlines()) == 2
+    other = tmp_path / "pid_only.safetensors"  # another network: only the options' fields may differ
+    save_weights(build_model("lite", no_control_branch=True), other)
+    for value, init, problem in (("not json", None, "give a JSON object"), ("[8]", None, "give a JSON object"),
+                                 ('{"decoder_width": 8}', None, "unknown LeTFuserConfig field"),
+                                 ('{"name": "paper"}', None, "its own flag (--config)"),
+                                 ('{"speed_input": false}', None, "--no-speed-input"),
+                                 ('{"decoder_channels": [64, 32]}', None, "4 positive integers"),
+                                 ('{"final_channels": 0}', None, "positive integer"),
+                                 ('{"rgb_effnet": {"width_mult": 2}}', None, "nested configs"),
+                                 (options, other, "differs in control_branch")):
+        bad = tmp_path / "bad"
+        assert main(common + ["--out", str(bad), "--epochs", "1", "--model-options", value]
+                    + (["--init", str(init)] if init else [])) == 2
+        err = capsys.readouterr().err
+        assert problem in err and err.count("\n") == 1 and not bad.exists()
+
