@@ -11,6 +11,12 @@ the network forward (same calls).
     python benchmarks/model_speed.py                     # everything (paper training is slow)
     python benchmarks/model_speed.py --skip-paper-train  # the usual run
     python benchmarks/model_speed.py --models lite --json out.json
+    python benchmarks/model_speed.py --models lite --skip-train \
+        --lite-options '{"decoder_channels": [64, 32, 16, 16], "final_channels": 8}'  # side by side
+
+``--lite-options JSON`` adds a "lite+options" row: ``lite`` with those config fields replaced
+(as ``train --model-options`` and an agent config's ``"model_options"``), measured in the
+same run as ``lite``.
 
 Targets: lite forward ≤ 20 ms on 2 threads; agent overhead ≤ 2 ms.
 """
@@ -70,10 +76,10 @@ def _stats(samples_s: list[float]) -> dict[str, float]:
     return {"median_ms": statistics.median(ms), "min_ms": ms[0], "p90_ms": ms[int(0.9 * (len(ms) - 1))]}
 
 
-def forward_latency(name: str, runs: int, warmup: int) -> dict[str, Any]:
-    """Parameters and batch-1 forward latency of a named model."""
+def forward_latency(name: str, runs: int, warmup: int, options: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Parameters and batch-1 forward latency of a named model (with config ``options``)."""
     torch.manual_seed(0)
-    model = build_model(name)
+    model = build_model(name, **(options or {}))
     inputs = _inputs(1)
     samples = []
     with torch.inference_mode():
@@ -102,11 +108,12 @@ def _multitask_loss(out: dict[str, torch.Tensor], batch: int) -> torch.Tensor:
     return bce + dice + l1
 
 
-def _train_child(name: str, batch: int, steps: int, threads: int, tune: bool, queue: Any) -> None:
+def _train_child(name: str, batch: int, steps: int, threads: int, tune: bool, queue: Any,
+                 options: dict[str, Any] | None = None) -> None:
     try:
         _setup(threads, tune)
         torch.manual_seed(0)
-        model = build_model(name).train()
+        model = build_model(name, **(options or {})).train()
         opt = torch.optim.AdamW(model.parameters(), lr=1e-4, weight_decay=1e-3)
         inputs = _inputs(batch, seed=1)
         rss0 = _rss_bytes()
@@ -129,11 +136,12 @@ def _train_child(name: str, batch: int, steps: int, threads: int, tune: bool, qu
         queue.put({"error": repr(exc)})
 
 
-def train_step(name: str, batch: int, steps: int, threads: int, tune: bool) -> dict[str, Any]:
+def train_step(name: str, batch: int, steps: int, threads: int, tune: bool,
+               options: dict[str, Any] | None = None) -> dict[str, Any]:
     """Training step time and peak RSS growth, in a fresh (spawned) process."""
     ctx = mp.get_context("spawn")
     queue = ctx.Queue()
-    proc = ctx.Process(target=_train_child, args=(name, batch, steps, threads, tune, queue))
+    proc = ctx.Process(target=_train_child, args=(name, batch, steps, threads, tune, queue, options))
     proc.start()
     result = queue.get()
     proc.join()
@@ -159,15 +167,16 @@ class _TimedModel(torch.nn.Module):
         return out
 
 
-def agent_latency(name: str, runs: int, warmup: int, tmp: Path) -> dict[str, Any]:
+def agent_latency(name: str, runs: int, warmup: int, tmp: Path, options: dict[str, Any] | None = None,
+                  label: str | None = None) -> dict[str, Any]:
     """Full ``run_step`` latency on synthetic data and its overhead beyond the forward."""
     from agents.base import RoadOption
     from agents.letfuser import LeTFuserAgent
     from agents.letfuser.synthetic import synthetic_input_data, world_to_gnss
 
-    cfg_path = tmp / f"agent_{name}.json"
-    cfg_path.write_text(json.dumps({"model": name, "weights": None, "allow_random_init": True,
-                                    "tune_allocator": False}))
+    cfg_path = tmp / f"agent_{label or name}.json"
+    cfg_path.write_text(json.dumps({"model": name, "model_options": options or {}, "weights": None,
+                                    "allow_random_init": True, "tune_allocator": False}))
     agent = LeTFuserAgent(str(cfg_path))
     plan = []
     for x, y in ((0.0, 0.0), (0.0, -50.0), (0.0, -100.0)):
@@ -201,40 +210,58 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--skip-agent", action="store_true", help="no agent run_step measurement")
     parser.add_argument("--no-tune-allocator", action="store_true",
                         help="leave glibc's allocator defaults (slower: page faults on large maps)")
+    parser.add_argument("--lite-options", default=None,
+                        help='also measure lite with these config fields replaced (JSON object, e.g. '
+                             '\'{"final_channels": 8}\'), as row "lite+options"')
     parser.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     args = parser.parse_args(argv)
+    runs: list[tuple[str, str, dict[str, Any]]] = [(name, name, {}) for name in args.models]
+    if args.lite_options is not None:
+        try:
+            options = json.loads(args.lite_options)
+            if not isinstance(options, dict):
+                raise ValueError("not an object")
+            build_model("lite", **options)
+        except (ValueError, TypeError) as exc:
+            print(f"error: --lite-options {args.lite_options!r}: {exc}; give a JSON object of "
+                  f"LeTFuserConfig fields", file=sys.stderr)
+            return 2
+        runs.append(("lite+options", "lite", options))
+        report_options = options
+    else:
+        report_options = None
     tune = not args.no_tune_allocator
     _setup(args.threads, tune)
     import tempfile
 
     report: dict[str, Any] = {"threads": args.threads, "tuned_allocator": tune, "torch": torch.__version__,
-                              "models": {}}
+                              "lite_options": report_options, "models": {}}
     print(f"LeTFuser speed: torch {torch.__version__}, {args.threads} threads, allocator "
           f"{'tuned' if tune else 'default'}; medians of {args.runs} after {args.warmup} warm-up")
     with tempfile.TemporaryDirectory() as tmp:
-        for name in args.models:
+        for label, name, options in runs:
             r: dict[str, Any] = {}
-            r["forward"] = fwd = forward_latency(name, args.runs, args.warmup)
-            line = f"[{name}] parameters {fwd['parameters']:,}; forward b1 median {fwd['median_ms']:.1f} ms " \
+            r["forward"] = fwd = forward_latency(name, args.runs, args.warmup, options)
+            line = f"[{label}] parameters {fwd['parameters']:,}; forward b1 median {fwd['median_ms']:.1f} ms " \
                    f"(min {fwd['min_ms']:.1f}, p90 {fwd['p90_ms']:.1f})"
-            if name == "lite":
+            if label == "lite":
                 line += f"  target ≤ {LITE_FORWARD_TARGET_MS:.0f} ms: " \
                         f"{'ok' if fwd['median_ms'] <= LITE_FORWARD_TARGET_MS else 'MISSED'}"
             print(line, flush=True)
             if not args.skip_train and not (name == "paper" and args.skip_paper_train):
-                r["train"] = tr = train_step(name, args.train_batch, args.train_steps, args.threads, tune)
+                r["train"] = tr = train_step(name, args.train_batch, args.train_steps, args.threads, tune, options)
                 if "error" in tr:
-                    print(f"[{name}] training step failed: {tr['error']}", flush=True)
+                    print(f"[{label}] training step failed: {tr['error']}", flush=True)
                 else:
-                    print(f"[{name}] train step b{tr['batch']}: {tr['step_s']:.2f} s (first {tr['first_step_s']:.2f} s), "
+                    print(f"[{label}] train step b{tr['batch']}: {tr['step_s']:.2f} s (first {tr['first_step_s']:.2f} s), "
                           f"peak RSS growth {tr['peak_rss_growth_mb']:.0f} MB", flush=True)
             if not args.skip_agent:
-                r["agent"] = ag = agent_latency(name, args.runs, args.warmup, Path(tmp))
+                r["agent"] = ag = agent_latency(name, args.runs, args.warmup, Path(tmp), options, label)
                 ok = ag["overhead"]["median_ms"] <= AGENT_OVERHEAD_TARGET_MS
-                print(f"[{name}] agent run_step median {ag['run_step']['median_ms']:.1f} ms = forward "
+                print(f"[{label}] agent run_step median {ag['run_step']['median_ms']:.1f} ms = forward "
                       f"{ag['forward']['median_ms']:.1f} + overhead {ag['overhead']['median_ms']:.2f} ms  "
                       f"target ≤ {AGENT_OVERHEAD_TARGET_MS:.0f} ms: {'ok' if ok else 'MISSED'}", flush=True)
-            report["models"][name] = r
+            report["models"][label] = r
     if args.json:
         args.json.write_text(json.dumps(report, indent=2) + "\n")
     return 0
