@@ -22,6 +22,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 import time
 from pathlib import Path
@@ -182,6 +183,27 @@ def _load_checkpoint(path: str) -> dict[str, Any]:
     return ckpt
 
 
+_RESIDUAL_OUTPUTS = ("attn.proj.weight", "attn.proj.bias", "mlp.fc2.weight", "mlp.fc2.bias")
+
+
+def _zero_new_residual_blocks(model: Any, fresh: list[str]) -> None:
+    """Zero the output layers of the CvT blocks that ``--init`` left wholly fresh (blocks added by
+    ``"cvt_stages"`` options), so each starts as the identity and the network computes exactly
+    the file's function at step 0; their other tensors keep the random init, and gradients reach
+    them once the zeroed layers move (zero-initialised residual branches, Goyal et al. 2017)."""
+    import torch
+
+    fresh_set = set(fresh)
+    params = dict(model.named_parameters())
+    blocks = {k.rsplit(".attn.", 1)[0] for k in fresh if ".layers." in k and ".attn." in k}
+    with torch.no_grad():
+        for block in sorted(blocks):
+            names = [k for k in params if k.startswith(block + ".")]
+            if all(k in fresh_set for k in names):
+                for suffix in _RESIDUAL_OUTPUTS:
+                    params[f"{block}.{suffix}"].zero_()
+
+
 def _init_from(model: Any, path: str, partial_fields: tuple[str, ...] = ()) -> tuple[list[str], list[str]]:
     """Load a weights file's tensors into ``model``; returns (the config fields in which the
     file's network differs, the names of the model's tensors left at their fresh initialisation).
@@ -201,13 +223,15 @@ def _init_from(model: Any, path: str, partial_fields: tuple[str, ...] = ()) -> t
         own = model.state_dict()
         fitting = {k: v for k, v in tensors.items() if k in own and tuple(own[k].shape) == tuple(v.shape)}
         allowed = set(partial_fields) | {"speed_input", "tls_pool"}
-        foreign = [c for c in changes if c.split(":")[0].split(".")[0] not in allowed]
+        foreign = [c for c in changes if re.split(r"[.\[:]", c, maxsplit=1)[0] not in allowed]
         if file_cfg is None or foreign or not fitting:
             why = f"it differs in {foreign[0].split(':')[0]}" if foreign else "no tensor fits"
             raise ValueError(f"--init {path}: {why}, beyond the --model-options fields; give a weights file of the "
                              f"same --config, which --model-options change only in the fields they name")
         model.load_state_dict(fitting, strict=False)
-        return changes, sorted(k for k in own if k not in fitting)
+        fresh = sorted(k for k in own if k not in fitting)
+        _zero_new_residual_blocks(model, fresh)
+        return changes, fresh
     try:
         model.load_state_dict(tensors, strict=True)
     except RuntimeError as exc:

@@ -422,8 +422,10 @@ def named_config(
     ``no_control_branch`` removes the MLP control branch (PID only);
     ``include_unused_sdc_stages`` also builds EfficientNet ``features[6..8]``
     (31,331,865 parameters for "paper"); ``sdc`` replaces the SDC geometry (an
-    :class:`SDCConfig` or a dict of its fields, e.g. from JSON). Remaining
-    keyword arguments replace fields of :class:`LeTFuserConfig`.
+    :class:`SDCConfig` or a dict of its fields, e.g. from JSON); ``cvt_stages``
+    given as one dict per stage (``[{}, {"depth": 2}, {"depth": 3}]``) replaces
+    fields of each :class:`CvTStageConfig`. Remaining keyword arguments replace
+    fields of :class:`LeTFuserConfig`.
     """
     if name not in _NAMED:
         raise ValueError(f"unknown model config {name!r}; choose one of {sorted(_NAMED)}")
@@ -458,6 +460,9 @@ def named_config(
         cfg = replace(cfg, control_branch=False)
     if include_unused_sdc_stages:
         cfg = replace(cfg, sdc_effnet=replace(cfg.sdc_effnet, include_unused=True))
+    if "cvt_stages" in overrides:
+        overrides = dict(overrides)
+        cfg = replace(cfg, cvt_stages=_stage_overrides(cfg.cvt_stages, overrides.pop("cvt_stages")))
     if overrides:
         settable = {f.name for f in fields(cfg)} - {"name"}
         unknown = sorted(set(overrides) - settable)
@@ -472,6 +477,45 @@ def named_config(
         cfg = replace(cfg, **{k: tuple(v) if isinstance(v, list) else v for k, v in overrides.items()})
     cfg.validate()
     return cfg
+
+
+def _stage_overrides(stages: tuple[CvTStageConfig, ...], options: Any) -> tuple[CvTStageConfig, ...]:
+    """The CvT stages with per-stage field overrides applied.
+
+    ``options`` is one dict per stage (JSON: ``[{}, {"depth": 2}, {"depth": 3}]``), each
+    replacing fields of that stage; ``{}`` keeps a stage as it is.
+    """
+    if not stages:
+        raise ValueError("cvt_stages: this config has no CvT encoder (no_cvt) to change")
+    if not (isinstance(options, (list, tuple)) and len(options) == len(stages)
+            and all(isinstance(o, dict) for o in options)):
+        raise ValueError(f"cvt_stages {options!r}: give a list of {len(stages)} objects of stage fields, "
+                         f'e.g. [{{}}, {{"depth": 2}}, {{"depth": 3}}]')
+    valid = {f.name for f in fields(CvTStageConfig)}
+    out = []
+    for i, (stage, o) in enumerate(zip(stages, options), start=1):
+        unknown = sorted(set(o) - valid)
+        if unknown:
+            raise ValueError(f"cvt_stages[{i - 1}]: unknown field(s) {unknown}; valid: {', '.join(sorted(valid))}")
+        for key, value in o.items():
+            kind = type(getattr(stage, key))
+            ok = isinstance(value, bool) if kind is bool else (
+                isinstance(value, (int, float)) and not isinstance(value, bool) if kind is float else
+                isinstance(value, int) and not isinstance(value, bool))
+            if not ok:
+                wanted = {bool: "true or false", float: "a number"}.get(kind, "an integer")
+                raise ValueError(f"cvt_stages[{i - 1}].{key} {value!r}: give {wanted}")
+        new = replace(stage, **{k: float(v) if isinstance(getattr(stage, k), float) else v for k, v in o.items()})
+        for key in ("embed_dim", "num_heads", "patch_size", "patch_stride", "proj_kernel", "q_stride", "kv_stride"):
+            if getattr(new, key) < 1:
+                raise ValueError(f"cvt_stages[{i - 1}].{key} {getattr(new, key)}: give a positive integer")
+        if new.depth < 0 or new.patch_padding < 0 or not 0.0 <= new.drop_path_rate < 1.0:
+            raise ValueError(f"cvt_stages[{i - 1}]: depth and patch_padding must be >= 0, drop_path_rate in [0, 1)")
+        if new.depth and new.embed_dim % new.num_heads:
+            raise ValueError(f"cvt_stages[{i - 1}]: embed_dim {new.embed_dim} must be a multiple of num_heads "
+                             f"{new.num_heads}")
+        out.append(new)
+    return tuple(out)
 
 
 # --------------------------------------------------------------------------- (de)serialisation
@@ -532,6 +576,10 @@ def config_diff(a: LeTFuserConfig, b: LeTFuserConfig) -> list[str]:
         if isinstance(x, dict) and isinstance(y, dict):
             for k in sorted(set(x) | set(y)):
                 walk(x.get(k), y.get(k), f"{path}.{k}" if path else k)
+        elif isinstance(x, (list, tuple)) and isinstance(y, (list, tuple)) and len(x) == len(y) \
+                and any(isinstance(v, dict) for v in x):
+            for i, (u, v) in enumerate(zip(x, y)):
+                walk(u, v, f"{path}[{i}]")
         elif x != y:
             out.append(f"{path}: {x!r} != {y!r}")
 

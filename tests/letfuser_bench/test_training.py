@@ -698,3 +698,67 @@ def test_train_cli_model_options_widen_the_decoder_from_a_weights_file(tiny_set:
         err = capsys.readouterr().err
         assert problem in err and err.count("\n") == 1 and not bad.exists()
 
+
+
+def test_init_into_a_deeper_cvt_starts_as_the_files_network(tmp_path: Path) -> None:
+    """Blocks added by ``"cvt_stages"`` options start as the identity (zeroed residual outputs),
+    so the deeper network computes the file's function exactly, and gradients still reach them."""
+    from agents.letfuser import build_model
+    from agents.letfuser.weights import save_weights
+    from letfuser_bench.train import _init_from
+
+    torch.manual_seed(0)
+    source = build_model("lite", speed_input=False)
+    for p in source.parameters():  # away from any zero init, so a copied block cannot pass as identity
+        p.data.add_(0.01 * torch.randn_like(p))
+    path = tmp_path / "source.safetensors"
+    save_weights(source, path)
+    options = {"cvt_stages": [{}, {"depth": 2}, {"depth": 3}]}
+    deep = build_model("lite", speed_input=False, **options)
+    changes, fresh = _init_from(deep, str(path), tuple(options))
+    assert changes == ["cvt_stages[1].depth: 1 != 2", "cvt_stages[2].depth: 1 != 3"]
+    assert {k.split(".attn.")[0].split(".mlp.")[0].split(".norm")[0] for k in fresh} == {
+        "cvt.stages.1.layers.1", "cvt.stages.2.layers.1", "cvt.stages.2.layers.2"}
+    g = torch.Generator().manual_seed(1)
+    rgb, depth = torch.rand(2, 3, 160, 768, generator=g) * 255, torch.rand(2, 1, 160, 768, generator=g) * 40
+    tp, speed, cmd = torch.tensor([[0.5, 20.0], [-3.0, 12.0]]), torch.zeros(2, 1), torch.tensor([3, 1])
+    source.eval(), deep.eval()
+    with torch.no_grad():
+        want, got = source(rgb, depth, tp, speed, cmd), deep(rgb, depth, tp, speed, cmd)
+    for key in ("segmentation", "waypoints", "red_light", "speed", "steer", "throttle", "brake"):
+        assert torch.equal(want[key], got[key]), key
+    deep.train()
+    out = deep(rgb[:1], depth[:1], tp[:1], speed[:1], cmd[:1])
+    (out["waypoints"].sum() + out["segmentation"].mean()).backward()
+    new_output = dict(deep.named_parameters())["cvt.stages.2.layers.2.mlp.fc2.weight"]
+    assert float(new_output.detach().abs().max()) == 0.0 and float(new_output.grad.abs().max()) > 0.0
+
+
+def test_train_cli_cvt_stage_options_from_a_weights_file(tiny_set: Path, tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture) -> None:
+    """``--model-options '{"cvt_stages": ...}'`` with ``--init``: the log names the changed stages,
+    the weights file records the deeper encoder, and bad stage options exit 2 with one line."""
+    from agents.letfuser import build_model
+    from agents.letfuser.weights import load_weights, read_weights_config
+    from letfuser_bench.train import main
+
+    first, deep = tmp_path / "first", tmp_path / "deep"
+    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "2", "--val-frames", "2",
+              "--batch-size", "2", "--quiet"]
+    options = '{"cvt_stages": [{}, {"depth": 2}, {}]}'
+    assert main(common + ["--out", str(first), "--epochs", "1"]) == 0
+    assert main(common + ["--out", str(deep), "--epochs", "1", "--model-options", options,
+                          "--init", str(first / "best.safetensors")]) == 0
+    entry = json.loads((deep / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["init_changes"] == ["cvt_stages[1].depth: 1 != 2"]
+    assert entry["init_fresh"] and all(k.startswith("cvt.stages.1.layers.1.") for k in entry["init_fresh"])
+    cfg = read_weights_config(deep / "best.safetensors")
+    assert [s.depth for s in cfg.cvt_stages] == [0, 2, 1]
+    load_weights(build_model("lite", cvt_stages=[{}, {"depth": 2}, {}]), deep / "best.safetensors")
+    capsys.readouterr()
+    for value, problem in (('{"cvt_stages": [{}, {"depth": 2}]}', "give a list of 3 objects"),
+                           ('{"cvt_stages": [{}, {"heads": 2}, {}]}', "unknown field(s) ['heads']")):
+        bad = tmp_path / "bad"
+        assert main(common + ["--out", str(bad), "--epochs", "1", "--model-options", value]) == 2
+        err = capsys.readouterr().err
+        assert problem in err and err.count("\n") == 1 and not bad.exists()

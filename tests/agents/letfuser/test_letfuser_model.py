@@ -162,3 +162,40 @@ def test_a_switch_given_as_a_string_is_refused(option: str) -> None:
         named_config("lite", **{option: "false"})
     with pytest.raises(ValueError, match="sdc.side_maps must be true or false"):
         named_config("lite", sdc={"side_maps": "false"})
+
+
+def test_cvt_stage_options_deepen_stages_and_survive_the_weights_round_trip() -> None:
+    """``"cvt_stages"`` options (one object per stage) replace the fields they name, stage by stage."""
+    base = lite_config()
+    cfg = named_config("lite", cvt_stages=[{}, {"depth": 2}, {"depth": 3, "drop_path_rate": 0}])
+    assert [s.depth for s in cfg.cvt_stages] == [0, 2, 3]
+    assert cfg.cvt_stages[2].drop_path_rate == 0.0 and isinstance(cfg.cvt_stages[2].drop_path_rate, float)
+    assert cfg.cvt_stages[0] == base.cvt_stages[0]
+    assert [s.embed_dim for s in cfg.cvt_stages] == [s.embed_dim for s in base.cvt_stages]
+    model = build_model(cfg)
+    assert [len(stage.layers) for stage in model.cvt.stages] == [0, 2, 3]
+    assert config_from_dict(config_to_dict(cfg)) == cfg
+
+
+@pytest.mark.parametrize("stages, problem", [
+    ([{}, {"depth": 2}], "give a list of 3 objects"),
+    ({"depth": 2}, "give a list of 3 objects"),
+    ([{}, 2, {}], "give a list of 3 objects"),
+    ([{}, {"layers": 2}, {}], r"cvt_stages\[1\]: unknown field\(s\) \['layers'\]"),
+    ([{}, {"depth": "2"}, {}], r"cvt_stages\[1\].depth '2': give an integer"),
+    ([{}, {"depth": True}, {}], r"cvt_stages\[1\].depth True: give an integer"),
+    ([{}, {}, {"qkv_bias": 1}], r"cvt_stages\[2\].qkv_bias 1: give true or false"),
+    ([{}, {"depth": -1}, {}], "depth and patch_padding must be >= 0"),
+    ([{}, {}, {"drop_path_rate": 1.0}], r"drop_path_rate in \[0, 1\)"),
+    ([{}, {"embed_dim": 0}, {}], r"cvt_stages\[1\].embed_dim 0: give a positive integer"),
+    ([{}, {"embed_dim": 47}, {}], "embed_dim 47 must be a multiple of num_heads 2"),
+    ([{}, {}, {"mlp_ratio": "4"}], r"cvt_stages\[2\].mlp_ratio '4': give a number"),
+])
+def test_bad_cvt_stage_options_are_named(stages, problem: str) -> None:
+    with pytest.raises(ValueError, match=problem):
+        named_config("lite", cvt_stages=stages)
+
+
+def test_cvt_stage_options_need_a_cvt_encoder() -> None:
+    with pytest.raises(ValueError, match="no CvT encoder"):
+        named_config("lite", no_cvt=True, cvt_stages=[{}, {}, {}])
