@@ -187,10 +187,12 @@ _RESIDUAL_OUTPUTS = ("attn.proj.weight", "attn.proj.bias", "mlp.fc2.weight", "ml
 
 
 def _zero_new_residual_blocks(model: Any, fresh: list[str]) -> None:
-    """Zero the output layers of the CvT blocks that ``--init`` left wholly fresh (blocks added by
-    ``"cvt_stages"`` options), so each starts as the identity and the network computes exactly
-    the file's function at step 0; their other tensors keep the random init, and gradients reach
-    them once the zeroed layers move (zero-initialised residual branches, Goyal et al. 2017)."""
+    """Zero the output layers of the CvT blocks that ``--init`` left wholly fresh, so each starts
+    as the identity; their other tensors keep the random init, and gradients reach them once the
+    zeroed layers move (zero-initialised residual branches, Goyal et al. 2017). When the
+    ``"cvt_stages"`` options only add blocks (deeper stages), the network then computes exactly
+    the file's function at step 0; a changed width leaves more than blocks fresh, and no such
+    promise holds."""
     import torch
 
     fresh_set = set(fresh)
