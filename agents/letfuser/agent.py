@@ -12,6 +12,9 @@ Config file (JSON)::
       "controller": {},                # ControllerConfig overrides
       "creep": null,                   # null: off (the paper); {} or CreepConfig overrides: on
       "red_light_stop": null,          # null: off (the paper); p in (0, 1): brake while red_light >= p
+      "lamp_stop": null,               # null: off (the paper); {"weights": FILE, "threshold": p}: brake
+                                       # while the lamp detector's red-light probability >= p; an optional
+                                       # "max_wait_s": s stops obeying it after s [s] standing still
       "num_threads": null,             # torch intra-op threads (null: the harness's 1, evaluator.AGENT_TORCH_THREADS)
       "tune_allocator": true           # keep freed memory in the process (faster on CPU)
     }
@@ -36,6 +39,7 @@ from agents.base import AgentInputError, AutonomousAgent, RoadOption, Track, Tra
 from .config import named_config
 from .controller import CONTROL_MODES, ControlDecision, ControllerConfig, LeTFuserController
 from .creep import CreepConfig, StuckCreeper, front_obstacle, nearest_road_depth
+from .lamp_detector import LampDetector, load_lamp_detector
 from .model import LeTFuser
 from .planner import RoutePlanner, command_index, gps_to_metres, target_to_local
 from .runtime import tune_cpu_allocator
@@ -59,8 +63,12 @@ class AgentConfigError(AgentInputError):
 
 _KEYS = {
     "model", "model_options", "weights", "allow_random_init", "seed", "control_mode", "controller",
-    "num_threads", "tune_allocator", "creep", "red_light_stop",
+    "num_threads", "tune_allocator", "creep", "red_light_stop", "lamp_stop",
 }
+_LAMP_KEYS = {"weights", "threshold"}
+_LAMP_OPTIONAL = {"max_wait_s"}
+STILL_SPEED = 0.1
+"""[m/s] below which the car counts as standing for ``"lamp_stop"``'s ``max_wait_s``."""
 
 
 DEFAULT_CONFIG = Path(__file__).resolve().parent / "configs" / "lite.json"
@@ -85,13 +93,16 @@ def load_agent_settings(path: str | Path) -> dict[str, Any]:
     settings = {
         "model": "lite", "model_options": {}, "weights": None, "allow_random_init": False, "seed": 0,
         "control_mode": "one_of", "controller": {}, "num_threads": None, "tune_allocator": True,
-        "creep": None, "red_light_stop": None,
+        "creep": None, "red_light_stop": None, "lamp_stop": None,
     }
     settings.update(data)
     stop = settings["red_light_stop"]
     if stop is not None and (isinstance(stop, bool) or not isinstance(stop, (int, float)) or not 0.0 < stop < 1.0):
         raise AgentConfigError(str(p), f'"red_light_stop" {stop!r}: give null (off, the paper) or a probability '
                                        f'in (0, 1) of the red-light head above which the car brakes')
+    lamp = settings["lamp_stop"]
+    if lamp is not None:
+        settings["lamp_stop"] = _lamp_stop_settings(p, lamp)
     if settings["control_mode"] not in CONTROL_MODES:
         raise AgentConfigError(str(p), f"control_mode {settings['control_mode']!r} not in {list(CONTROL_MODES)}")
     if settings["weights"] is None and not settings["allow_random_init"]:
@@ -104,6 +115,36 @@ def load_agent_settings(path: str | Path) -> dict[str, Any]:
     return settings
 
 
+def _lamp_stop_settings(path: Path, lamp: Any) -> dict[str, Any]:
+    """``"lamp_stop"`` checked, its weights path resolved against the config's folder."""
+    if not isinstance(lamp, dict) or not _LAMP_KEYS <= set(lamp) <= _LAMP_KEYS | _LAMP_OPTIONAL:
+        raise AgentConfigError(str(path), f'"lamp_stop" {lamp!r}: give null (off, the paper) or '
+                                          f'{{"weights": "FILE.safetensors", "threshold": p}} with p in (0, 1), '
+                                          f'optionally with "max_wait_s": s > 0')
+    t = lamp["threshold"]
+    if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0.0 < t < 1.0:
+        raise AgentConfigError(str(path), f'"lamp_stop" threshold {t!r}: give a probability in (0, 1)')
+    if not isinstance(lamp["weights"], str) or not lamp["weights"]:
+        raise AgentConfigError(str(path), f'"lamp_stop" weights {lamp["weights"]!r}: give the path of a '
+                                          f'lamp-detector file (python -m letfuser_bench.train_lamps)')
+    wait = lamp.get("max_wait_s")
+    if wait is not None and (isinstance(wait, bool) or not isinstance(wait, (int, float)) or not wait > 0):
+        raise AgentConfigError(str(path), f'"lamp_stop" max_wait_s {wait!r}: give null (obey it however long) or '
+                                          f'seconds > 0, e.g. 70 (longer than any red light)')
+    w = Path(lamp["weights"])
+    return {"weights": os.path.normpath(w if w.is_absolute() else (path.parent / w)), "threshold": float(t),
+            "max_wait_s": None if wait is None else float(wait)}
+
+
+def _file_digest(path: str) -> str:
+    """``"sha256:<hex>"`` of a file's bytes."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as fd:
+        for chunk in iter(lambda: fd.read(1 << 20), b""):
+            digest.update(chunk)
+    return "sha256:" + digest.hexdigest()
+
+
 class LeTFuserAgent(AutonomousAgent):
     """LeTFuser driving from three RGB-D cameras, GNSS, IMU and speedometer.
 
@@ -114,7 +155,11 @@ class LeTFuserAgent(AutonomousAgent):
     may override that control (``creeping`` is then true). With ``"red_light_stop"``
     p set, a red-light probability ≥ p from the network's head brakes fully
     (``red_light_stopped`` is then true; the paper's controller ignores the head), over
-    the creep too. ``last_decision`` keeps the controller's own decision either way.
+    the creep too. With ``"lamp_stop"`` set, the lamp detector's red-light probability
+    (``lamp_red_light``) at or above its threshold brakes the same way (``lamp_stopped``),
+    unless the car has stood still for more than its ``max_wait_s`` (a false alarm: no red
+    lasts that long), until it moves again.
+    ``last_decision`` keeps the controller's own decision either way.
     """
 
     def setup(self, path_to_conf_file: str) -> None:
@@ -169,8 +214,14 @@ class LeTFuserAgent(AutonomousAgent):
                 self.creeper = StuckCreeper(creep)
             except (TypeError, ValueError) as exc:
                 raise AgentConfigError(self.config_path, str(exc)) from None
+        self.lamp_detector: LampDetector | None = None
+        if s["lamp_stop"] is not None:
+            self.lamp_detector, _ = load_lamp_detector(s["lamp_stop"]["weights"])
         self.creeping = False
         self.red_light_stopped = False
+        self.lamp_stopped = False
+        self.lamp_red_light: float | None = None
+        self._standing_since: float | None = None
         self._planner: RoutePlanner | None = None
         self.step = -1
         self.last_decision: ControlDecision | None = None
@@ -190,6 +241,7 @@ class LeTFuserAgent(AutonomousAgent):
         self._planner = RoutePlanner(min_distance=4.0, max_distance=50.0)
         self._planner.set_route(global_plan_gps)
         self.creeping = False
+        self._standing_since = None
         if self.creeper is not None:
             self.creeper.reset()
 
@@ -240,19 +292,32 @@ class LeTFuserAgent(AutonomousAgent):
         self.red_light_stopped = stop is not None and float(out["red_light"][0]) >= stop
         if self.red_light_stopped:
             throttle, brake = 0.0, 1.0
+        if self.lamp_detector is not None:
+            with torch.inference_mode():
+                self.lamp_red_light = float(self.lamp_detector(inputs[0])["red_light"][0])
+            lamp = self.settings["lamp_stop"]
+            if speed >= STILL_SPEED:
+                self._standing_since = None
+            elif self._standing_since is None:
+                self._standing_since = float(timestamp)
+            waited = 0.0 if self._standing_since is None else float(timestamp) - self._standing_since
+            self.lamp_stopped = self.lamp_red_light >= lamp["threshold"] and not (
+                lamp["max_wait_s"] is not None and waited > lamp["max_wait_s"])
+            if self.lamp_stopped:
+                throttle, brake = 0.0, 1.0
         return VehicleControl(steer=steer, throttle=throttle, brake=brake)
 
     def fingerprint(self) -> str:
-        """sha256 of the resolved settings (defaults filled in), with the weights file's path
-        replaced by the sha256 of its bytes: two agents with the same fingerprint drive
+        """sha256 of the resolved settings (defaults filled in), with the weights files' paths
+        replaced by the sha256 of their bytes: two agents with the same fingerprint drive
         the same network with the same rules, wherever their files lie."""
         settings = dict(self.settings)
         if settings["weights"] is not None:
-            digest = hashlib.sha256()
-            with open(settings["weights"], "rb") as fd:
-                for chunk in iter(lambda: fd.read(1 << 20), b""):
-                    digest.update(chunk)
-            settings["weights"] = "sha256:" + digest.hexdigest()
+            settings["weights"] = _file_digest(settings["weights"])
+        if settings["lamp_stop"] is None:
+            del settings["lamp_stop"]  # so that results written before the setting existed still resume
+        else:
+            settings["lamp_stop"] = {**settings["lamp_stop"], "weights": _file_digest(settings["lamp_stop"]["weights"])}
         return hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()
 
     def destroy(self) -> None:
