@@ -37,7 +37,7 @@ from envs.world.signals import LightState
 from letfuser_bench.lamps import lamp_labels
 
 __all__ = ["FRAME_KINDS", "FRAME_FLAGS", "LeTFuserDataset", "route_folders", "to_code_frame", "STILL_SPEED",
-           "START_DISTANCE", "TURN_ANGLE"]
+           "START_DISTANCE", "TURN_ANGLE", "BEND_TARGET_ANGLE", "STRAIGHT_ANGLE"]
 
 STILL_SPEED = 0.1
 """A frame counts as standing below this speed [m/s] (the leaderboard's blocked threshold)."""
@@ -49,7 +49,13 @@ _STOP_STATES = (int(LightState.YELLOW), int(LightState.RED))
 """``light_state`` values of a light the ego must not cross on."""
 TURN_ANGLE = math.radians(15.0)
 """A frame counts as turning when the heading at its last label frame differs by this much [rad]."""
-FRAME_FLAGS = ("light", "turn", "red_start")
+BEND_TARGET_ANGLE = math.radians(15.0)
+"""A moving frame whose target point lies this far [rad] off the heading, either side, while the
+expert keeps straight (:data:`STRAIGHT_ANGLE`), counts as ``bend``: a route point beyond a bend
+or before a turn, which the expert does not steer for yet."""
+STRAIGHT_ANGLE = math.radians(5.0)
+"""The expert keeps straight when its heading at the last label frame differs by less than this [rad]."""
+FRAME_FLAGS = ("light", "turn", "red_start", "bend")
 """Keys of :meth:`LeTFuserDataset.frame_flags`."""
 
 
@@ -136,10 +142,14 @@ class LeTFuserDataset(Dataset):
         :data:`TURN_ANGLE` or more (bends and junction turns); ``red_start``, a starting frame
         (:meth:`frame_kinds`) whose own light is red or yellow (``light_state``): its labels show
         the expert moving off within the label horizon (at a red one, because the light turns
-        green after the frame) while its image shows a light that forbids it."""
+        green after the frame) while its image shows a light that forbids it; ``bend``, a moving
+        frame whose target point lies :data:`BEND_TARGET_ANGLE` or more off the heading while the
+        expert keeps straight over the label horizon (the route point lies beyond a bend or a
+        turn not yet begun: the image, not the target point, says when to steer)."""
         light = np.zeros(len(self.items), dtype=bool)
         turn = np.zeros(len(self.items), dtype=bool)
         red_start = np.zeros(len(self.items), dtype=bool)
+        bend = np.zeros(len(self.items), dtype=bool)
         for i, (_, k, meas) in enumerate(self.items):
             m = meas[k]
             light[i] = any(bool(meas[k + j].get("light_hazard", False)) for j in range(self.horizon + 1))
@@ -147,7 +157,10 @@ class LeTFuserDataset(Dataset):
             turn[i] = abs(dtheta) >= TURN_ANGLE
             red_start[i] = (m.get("light_state") in _STOP_STATES and m["speed"] < STILL_SPEED
                             and self._moves_off(meas, k))
-        return {"light": light, "turn": turn, "red_start": red_start}
+            right, minus_ahead = to_code_frame(m["x_command"] - m["x"], m["y_command"] - m["y"], m["theta"])
+            off_axis = math.atan2(abs(right), -minus_ahead)  # 0: straight ahead, π: behind
+            bend[i] = m["speed"] >= STILL_SPEED and off_axis >= BEND_TARGET_ANGLE and abs(dtheta) < STRAIGHT_ANGLE
+        return {"light": light, "turn": turn, "red_start": red_start, "bend": bend}
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         d, k, meas = self.items[i]

@@ -3,7 +3,8 @@
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
         [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
-        [--light-weight L] [--turn-weight T] [--red-start-weight R] [--light-loss l1|bce] [--tls-pool avg|max]
+        [--light-weight L] [--turn-weight T] [--bend-weight B] [--red-start-weight R]
+        [--light-loss l1|bce] [--tls-pool avg|max]
         [--lamp-classes [--lamp-weight W]] [--seg-balance W] [--model-options JSON] [--init WEIGHTS]
 
 Training uses every town but the evaluation town (town05); validation uses the
@@ -107,15 +108,17 @@ def kind_sampling_weights(kinds: np.ndarray, wait_weight: float, start_weight: f
 
 def draw_weights(kinds: np.ndarray, flags: dict[str, np.ndarray], wait_weight: float = 1.0,
                  start_weight: float = 1.0, light_weight: float = 1.0, turn_weight: float = 1.0,
-                 red_start_weight: float = 1.0) -> np.ndarray:
+                 red_start_weight: float = 1.0, bend_weight: float = 1.0) -> np.ndarray:
     """Per-frame draw weights: the kind's weight (:func:`kind_sampling_weights`), times
     ``light_weight`` for frames flagged ``light``, ``turn_weight`` for frames flagged
-    ``turn`` and ``red_start_weight`` for frames flagged ``red_start``
-    (:meth:`LeTFuserDataset.frame_flags`); a frame with several flags gets each factor."""
+    ``turn``, ``red_start_weight`` for frames flagged ``red_start`` and ``bend_weight`` for
+    frames flagged ``bend`` (:meth:`LeTFuserDataset.frame_flags`); a frame with several flags
+    gets each factor."""
     weights = kind_sampling_weights(kinds, wait_weight, start_weight)
     weights = weights * np.where(flags["light"], light_weight, 1.0)
     weights = weights * np.where(flags["turn"], turn_weight, 1.0)
-    return weights * np.where(flags["red_start"], red_start_weight, 1.0)
+    weights = weights * np.where(flags["red_start"], red_start_weight, 1.0)
+    return weights * np.where(flags["bend"], bend_weight, 1.0)
 
 
 def dataset_flags(dataset: Any) -> dict[str, np.ndarray]:
@@ -251,7 +254,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
           turn_weight: float = 1.0, light_loss: str = "l1", init: str | None = None,
           tls_pool: str = "avg", red_start_weight: float = 1.0, lamp_classes: bool = False,
           lamp_weight: float = 0.25, seg_balance: float = 0.0,
-          model_options: dict[str, Any] | None = None) -> dict[str, Any]:
+          model_options: dict[str, Any] | None = None, bend_weight: float = 1.0) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -297,6 +300,14 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     red. In the expert's training data they are four in five (161 of 196) of the move-offs
     at a light with no car ahead, so they teach "red → go" where the lamp is the only cue.
     One trial (0, four epochs from the shipped file) drove worse closed loop; see the README.
+
+    ``bend_weight`` (1 in the paper) multiplies the draw weight of the moving frames whose
+    target point lies 15° or more off the heading while the expert keeps straight (flag
+    ``bend``): the route point (one per 50 m, as the leaderboard gives them) lies beyond a
+    bend or a turn not yet begun. The shipped network steers toward such a point at once
+    (route 3 of town05 short: it leaves its lane 17 m before a bend and hits the lamp post at
+    the corner), so these frames teach it to keep to the lane until the road turns. One trial
+    (5, three epochs from the shipped file) drove no better closed loop; see the README.
 
     ``light_loss`` "bce" trains the red-light head with BCE on its logit instead of the
     paper's L1 on its probability (:func:`letfuser_bench.losses.red_light_loss`), in
@@ -415,7 +426,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     gen = torch.Generator()
     per_epoch = min(epoch_frames, len(train_set)) if epoch_frames else len(train_set)
     kinds, flags = dataset_kinds(train_set), dataset_flags(train_set)
-    weights = draw_weights(kinds, flags, wait_weight, start_weight, light_weight, turn_weight, red_start_weight)
+    weights = draw_weights(kinds, flags, wait_weight, start_weight, light_weight, turn_weight, red_start_weight,
+                           bend_weight)
     sampler = epoch_sampler(weights, per_epoch, gen)
     kind_shares, flag_shares = _kind_shares(kinds, weights), _flag_shares(flags, weights)
     train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,
@@ -484,7 +496,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
                  "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares,
                  "light_weight": light_weight, "turn_weight": turn_weight, "red_start_weight": red_start_weight,
-                 "flag_shares": flag_shares,
+                 "bend_weight": bend_weight, "flag_shares": flag_shares,
                  "speed_input": speed_input, "light_loss": light_loss, "init": init, "init_changes": init_changes,
                  "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight,
                  "seg_balance": seg_balance, "model_options": model_options, "init_fresh": init_fresh}
@@ -633,6 +645,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--turn-weight", default="1",
                     help="draw-weight factor in (0, 1000] of frames where the expert turns by 15 deg or more "
                          "within the label horizon (paper: 1)")
+    ap.add_argument("--bend-weight", default="1",
+                    help="draw-weight factor in (0, 1000] of moving frames whose target point lies 15 deg or more "
+                         "off the heading while the expert keeps straight (a route point beyond a bend; paper: 1)")
     ap.add_argument("--red-start-weight", default="1",
                     help="draw-weight factor in [0, 1000] of standing frames that show a red or yellow light "
                          "while their labels move off (the light turns green after the frame; paper: 1)")
@@ -675,7 +690,7 @@ def main(argv: list[str] | None = None) -> int:
         kind_weights = {}
         for flag, text in (("--wait-weight", args.wait_weight), ("--start-weight", args.start_weight),
                            ("--light-weight", args.light_weight), ("--turn-weight", args.turn_weight),
-                           ("--red-start-weight", args.red_start_weight)):
+                           ("--red-start-weight", args.red_start_weight), ("--bend-weight", args.bend_weight)):
             try:
                 value = float(text)
             except ValueError:
@@ -728,7 +743,8 @@ def main(argv: list[str] | None = None) -> int:
                       turn_weight=kind_weights["--turn-weight"], light_loss=args.light_loss, init=args.init,
                       red_start_weight=kind_weights["--red-start-weight"],
                       tls_pool=args.tls_pool, lamp_classes=args.lamp_classes,
-                      lamp_weight=lamp_weight, seg_balance=seg_balance, model_options=model_options)
+                      lamp_weight=lamp_weight, seg_balance=seg_balance, model_options=model_options,
+                      bend_weight=kind_weights["--bend-weight"])
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -201,14 +201,17 @@ def test_resumed_training_equals_an_uninterrupted_run(tiny_set: Path, tmp_path: 
 
 
 def _measurement_folder(root: Path, track: list[tuple[float, float]], thetas: list[float] | None = None,
-                        light: list[bool] | None = None, states: list[int] | None = None) -> Path:
+                        light: list[bool] | None = None, states: list[int] | None = None,
+                        targets: list[tuple[float, float]] | None = None) -> Path:
     """A route folder holding only measurements: (x [m], speed [m/s]) per saved frame, with
-    optional headings [rad], ``light_hazard`` flags and ``light_state`` values (default 3, off)."""
+    optional headings [rad], ``light_hazard`` flags, ``light_state`` values (default 3, off) and
+    target points as world offsets (dx, dy) [m] from the ego (default 20 m along +x)."""
     folder = root / "town02_1WN_route0"
     (folder / "measurements").mkdir(parents=True)
     for k, (x, speed) in enumerate(track):
-        m = {"x": x, "y": 10.0, "theta": thetas[k] if thetas else 0.0, "speed": speed, "x_command": x + 20.0,
-             "y_command": 10.0, "light_hazard": bool(light[k]) if light else False,
+        dx, dy = targets[k] if targets else (20.0, 0.0)
+        m = {"x": x, "y": 10.0, "theta": thetas[k] if thetas else 0.0, "speed": speed, "x_command": x + dx,
+             "y_command": 10.0 + dy, "light_hazard": bool(light[k]) if light else False,
              "light_state": states[k] if states else 3}
         (folder / "measurements" / f"{k:04d}.json").write_text(json.dumps(m))
     return folder
@@ -271,14 +274,35 @@ def test_red_start_marks_move_offs_that_still_show_a_red_light(tmp_path: Path) -
     assert ds.frame_flags()["red_start"].tolist() == [False, False, True, False, False, False]
 
 
+def test_bend_marks_moving_frames_whose_target_lies_aside_while_the_expert_keeps_straight(tmp_path: Path) -> None:
+    """``bend``: moving, the target point 15° or more off the heading (either side, or behind),
+    and the heading 3 frames on within 5°; a turn, a stand or a target nearly ahead is not one."""
+    deg = math.radians
+    track = [(float(k), 2.0) for k in range(9)]
+    track[4] = (4.0, 0.05)  # standing
+    thetas = [0.0] * 9
+    thetas[8] = deg(6.0)  # frame 5 ends its label horizon 6° off: not straight
+    #   0: 28° right (route 3's)  1: 14° left     2: 20° left      3: behind       4: standing
+    #   5: 30° right, turning     6: straight ahead (frames 7, 8 are label frames only)
+    targets = [(42.0, 22.7), (40.0, -10.0), (20.0, -7.3), (-5.0, 1.0), (40.0, 22.0), (40.0, 23.0), (30.0, 0.0),
+               (30.0, 0.0), (30.0, 0.0)]
+    ds = LeTFuserDataset([_measurement_folder(tmp_path, track, thetas, targets=targets)])
+    assert ds.frame_flags()["bend"].tolist() == [True, False, True, True, False, False]
+    from letfuser_bench.dataset import FRAME_FLAGS
+
+    assert set(ds.frame_flags()) == set(FRAME_FLAGS)
+
+
 def test_draw_weights_multiply_kind_and_flag_weights() -> None:
     from letfuser_bench.train import draw_weights
 
     kinds = np.array([0, 1, 2, 0, 2])
     flags = {"light": np.array([False, True, False, True, True]), "turn": np.array([True, False, False, True, False]),
-             "red_start": np.array([False, False, False, False, True])}
+             "red_start": np.array([False, False, False, False, True]),
+             "bend": np.array([False, False, True, False, False])}
     assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0).tolist() == [3.0, 1.0, 4.0, 6.0, 8.0]
     assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0, 0.0).tolist() == [3.0, 1.0, 4.0, 6.0, 0.0]
+    assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0, 1.0, 5.0).tolist() == [3.0, 1.0, 20.0, 6.0, 8.0]
     assert draw_weights(kinds, flags).tolist() == [1.0] * 5
 
 
@@ -286,7 +310,7 @@ def test_weighted_epoch_draw_follows_the_kind_weights() -> None:
     from letfuser_bench.train import draw_weights, epoch_sampler
 
     kinds = np.array([0] * 80 + [1] * 15 + [2] * 5)
-    no_flags = {name: np.zeros(100, dtype=bool) for name in ("light", "turn", "red_start")}
+    no_flags = {name: np.zeros(100, dtype=bool) for name in ("light", "turn", "red_start", "bend")}
     gen = torch.Generator()
     gen.manual_seed(3)
     plain = list(epoch_sampler(draw_weights(kinds, no_flags), 50, gen))
@@ -311,14 +335,16 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
     assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
                  "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet",
                  "--wait-weight", "0.5", "--start-weight", "4", "--turn-weight", "3",
-                 "--red-start-weight", "0"]) == 0
+                 "--red-start-weight", "0", "--bend-weight", "2"]) == 0
     entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
     assert entry["wait_weight"] == 0.5 and entry["start_weight"] == 4.0
     assert entry["light_weight"] == 1.0 and entry["turn_weight"] == 3.0 and entry["red_start_weight"] == 0.0
+    assert entry["bend_weight"] == 2.0
     train_set = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"}))
     kinds, flags = train_set.frame_kinds(), train_set.frame_flags()
     turn = flags["turn"]
-    weights = np.array([1.0, 0.5, 4.0])[kinds] * np.where(turn, 3.0, 1.0) * np.where(flags["red_start"], 0.0, 1.0)
+    weights = (np.array([1.0, 0.5, 4.0])[kinds] * np.where(turn, 3.0, 1.0) * np.where(flags["red_start"], 0.0, 1.0)
+               * np.where(flags["bend"], 2.0, 1.0))
     assert (kinds > 0).any()  # the smoke drive starts from a standstill
     expected = {name: weights[kinds == code].sum() / weights.sum()
                 for code, name in enumerate(("moving", "waiting", "starting"))}
@@ -326,6 +352,7 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
     assert entry["flag_shares"]["turn"] == pytest.approx(weights[turn].sum() / weights.sum(), abs=1e-4)
     for flag, value in (("--start-weight", "0"), ("--wait-weight", "abc"), ("--start-weight", "inf"),
                         ("--light-weight", "-1"), ("--turn-weight", "1001"), ("--red-start-weight", "-0.5"),
+                        ("--bend-weight", "0"), ("--bend-weight", "x"),
                         ("--red-start-weight", "1001")):
         bad = tmp_path / f"bad{flag}{value}"
         assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), flag, value]) == 2
