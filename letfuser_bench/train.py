@@ -163,6 +163,31 @@ def _kind_shares(kinds: np.ndarray, weights: np.ndarray) -> dict[str, float]:
     return {name: round(float(weights[kinds == code].sum()) / total, 4) for code, name in enumerate(FRAME_KINDS)}
 
 
+LANEFOLLOW_INDEX = 3
+"""Model command index of LANEFOLLOW (``RoadOption.LANEFOLLOW − 1``), the command
+:func:`jitter_target_points` acts on."""
+
+
+def jitter_target_points(target: Any, command: Any, max_angle: float, generator: Any = None) -> Any:
+    """Target points ``(B, 2)`` [m] (code frame) with those of LANEFOLLOW samples turned about the
+    ego by a uniform random angle in ``[−max_angle, max_angle]`` [rad]; the distance is kept.
+
+    On a road with no junction the route point (one per 50 m) often lies across a bend; the
+    expert keeps its lane while the straight line to the point leaves it. A network that can
+    read the lane from the target point's bearing steers for the point (route 3 of town05
+    short: into the lamp post at the corner); with the bearing made noise on such samples, the
+    images must say where the lane goes. Turn commands keep their point: at a junction the
+    point says which exit to take.
+    """
+    import torch
+
+    angle = (torch.rand(target.shape[0], generator=generator) * 2.0 - 1.0) * max_angle
+    angle = torch.where(command == LANEFOLLOW_INDEX, angle, torch.zeros_like(angle))
+    c, s = torch.cos(angle).to(target.dtype), torch.sin(angle).to(target.dtype)
+    x, y = target[:, 0], target[:, 1]
+    return torch.stack([c * x - s * y, s * x + c * y], dim=1)
+
+
 def _flag_shares(flags: dict[str, np.ndarray], weights: np.ndarray) -> dict[str, float]:
     """The expected share of frames with each flag in an epoch's draw."""
     total = float(weights.sum())
@@ -254,7 +279,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
           turn_weight: float = 1.0, light_loss: str = "l1", init: str | None = None,
           tls_pool: str = "avg", red_start_weight: float = 1.0, lamp_classes: bool = False,
           lamp_weight: float = 0.25, seg_balance: float = 0.0,
-          model_options: dict[str, Any] | None = None, bend_weight: float = 1.0) -> dict[str, Any]:
+          model_options: dict[str, Any] | None = None, bend_weight: float = 1.0,
+          target_jitter: float = 0.0) -> dict[str, Any]:
     """Train and return the final log entry.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
@@ -308,6 +334,10 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     (route 3 of town05 short: it leaves its lane 17 m before a bend and hits the lamp post at
     the corner), so these frames teach it to keep to the lane until the road turns. One trial
     (5, three epochs from the shipped file) drove no better closed loop; see the README.
+
+    ``target_jitter`` > 0 [deg] (not the paper) turns the target point of every LANEFOLLOW
+    training sample about the ego by a uniform random angle of at most that much
+    (:func:`jitter_target_points`); validation sees the recorded points.
 
     ``light_loss`` "bce" trains the red-light head with BCE on its logit instead of the
     paper's L1 on its probability (:func:`letfuser_bench.losses.red_light_loss`), in
@@ -464,6 +494,9 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
             if speed_dropout > 0.0:
                 hide = torch.rand(batch["speed"].shape[0]) < speed_dropout
                 batch["speed"] = batch["speed"].masked_fill(hide[:, None], 0.0)
+            if target_jitter > 0.0:
+                batch["target_point"] = jitter_target_points(batch["target_point"], batch["command"],
+                                                             math.radians(target_jitter))
             out_ = _forward(model, batch)
             losses = task_losses(out_, batch, twice_differentiable=weighting == "mgn" and b == n_batches - 1,
                                  light_loss=light_loss, lamp_weight=lamp_weight, seg_balance=seg_balance)
@@ -496,7 +529,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "lr_initial": lr, "speed_dropout": speed_dropout, "weighting": weighting,
                  "wait_weight": wait_weight, "start_weight": start_weight, "kind_shares": kind_shares,
                  "light_weight": light_weight, "turn_weight": turn_weight, "red_start_weight": red_start_weight,
-                 "bend_weight": bend_weight, "flag_shares": flag_shares,
+                 "bend_weight": bend_weight, "flag_shares": flag_shares, "target_jitter": target_jitter,
                  "speed_input": speed_input, "light_loss": light_loss, "init": init, "init_changes": init_changes,
                  "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight,
                  "seg_balance": seg_balance, "model_options": model_options, "init_fresh": init_fresh}
@@ -648,6 +681,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--bend-weight", default="1",
                     help="draw-weight factor in (0, 1000] of moving frames whose target point lies 15 deg or more "
                          "off the heading while the expert keeps straight (a route point beyond a bend; paper: 1)")
+    ap.add_argument("--target-jitter", default="0",
+                    help="turn the target point of LANEFOLLOW training samples by a random angle of at most this "
+                         "many degrees in [0, 90], so the lane is read from the images (paper: 0)")
     ap.add_argument("--red-start-weight", default="1",
                     help="draw-weight factor in [0, 1000] of standing frames that show a red or yellow light "
                          "while their labels move off (the light turns green after the frame; paper: 1)")
@@ -687,6 +723,9 @@ def main(argv: list[str] | None = None) -> int:
         lr, speed_dropout = _number("--lr", args.lr, float), _number("--speed-dropout", args.speed_dropout, float)
         if not (0.0 <= speed_dropout < 1.0):
             raise ValueError(f"--speed-dropout {args.speed_dropout}: give a share in [0, 1)")
+        target_jitter = _number("--target-jitter", args.target_jitter, float)
+        if not (math.isfinite(target_jitter) and 0.0 <= target_jitter <= 90.0):
+            raise ValueError(f"--target-jitter {args.target_jitter}: give an angle in [0, 90] degrees (0 = as recorded)")
         kind_weights = {}
         for flag, text in (("--wait-weight", args.wait_weight), ("--start-weight", args.start_weight),
                            ("--light-weight", args.light_weight), ("--turn-weight", args.turn_weight),
@@ -744,7 +783,7 @@ def main(argv: list[str] | None = None) -> int:
                       red_start_weight=kind_weights["--red-start-weight"],
                       tls_pool=args.tls_pool, lamp_classes=args.lamp_classes,
                       lamp_weight=lamp_weight, seg_balance=seg_balance, model_options=model_options,
-                      bend_weight=kind_weights["--bend-weight"])
+                      bend_weight=kind_weights["--bend-weight"], target_jitter=target_jitter)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -335,8 +335,9 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
     assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
                  "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet",
                  "--wait-weight", "0.5", "--start-weight", "4", "--turn-weight", "3",
-                 "--red-start-weight", "0", "--bend-weight", "2"]) == 0
+                 "--red-start-weight", "0", "--bend-weight", "2", "--target-jitter", "30"]) == 0
     entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
+    assert entry["target_jitter"] == 30.0
     assert entry["wait_weight"] == 0.5 and entry["start_weight"] == 4.0
     assert entry["light_weight"] == 1.0 and entry["turn_weight"] == 3.0 and entry["red_start_weight"] == 0.0
     assert entry["bend_weight"] == 2.0
@@ -352,11 +353,47 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
     assert entry["flag_shares"]["turn"] == pytest.approx(weights[turn].sum() / weights.sum(), abs=1e-4)
     for flag, value in (("--start-weight", "0"), ("--wait-weight", "abc"), ("--start-weight", "inf"),
                         ("--light-weight", "-1"), ("--turn-weight", "1001"), ("--red-start-weight", "-0.5"),
-                        ("--bend-weight", "0"), ("--bend-weight", "x"),
+                        ("--bend-weight", "0"), ("--bend-weight", "x"), ("--target-jitter", "-1"),
+                        ("--target-jitter", "91"), ("--target-jitter", "nan"), ("--target-jitter", "x"),
                         ("--red-start-weight", "1001")):
         bad = tmp_path / f"bad{flag}{value}"
         assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), flag, value]) == 2
         assert not bad.exists()
+
+
+def test_target_jitter_turns_lanefollow_points_only_and_keeps_their_distance() -> None:
+    from letfuser_bench.train import LANEFOLLOW_INDEX, jitter_target_points
+
+    n = 4000
+    target = torch.stack([torch.linspace(-20.0, 20.0, n), torch.linspace(-45.0, -5.0, n)], dim=1)
+    command = torch.where(torch.arange(n) % 2 == 0, LANEFOLLOW_INDEX, 0)  # LANEFOLLOW and LEFT
+    out = jitter_target_points(target, command, math.radians(30.0), torch.Generator().manual_seed(1))
+    follow = command == LANEFOLLOW_INDEX
+    assert torch.equal(out[~follow], target[~follow])  # a turn keeps its route point
+    assert torch.allclose(out.norm(dim=1), target.norm(dim=1), atol=1e-4)
+    turned = torch.atan2(out[:, 0], -out[:, 1]) - torch.atan2(target[:, 0], -target[:, 1])
+    turned = torch.rad2deg((turned + math.pi) % (2 * math.pi) - math.pi)[follow]
+    assert turned.abs().max() <= 30.0 + 1e-3
+    assert turned.min() < -25.0 and turned.max() > 25.0 and abs(float(turned.mean())) < 2.0  # uniform, both sides
+    again = jitter_target_points(target, command, math.radians(30.0), torch.Generator().manual_seed(1))
+    assert torch.equal(out, again)
+    assert torch.equal(jitter_target_points(target, command, 0.0), target)
+
+
+def test_train_cli_target_jitter_changes_what_the_network_learns(tiny_set: Path, tmp_path: Path) -> None:
+    from letfuser_bench.train import LANEFOLLOW_INDEX, main
+
+    train_set = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"}))
+    assert any(int(train_set[i]["command"]) == LANEFOLLOW_INDEX for i in range(len(train_set)))
+    runs = {}
+    for jitter in ("0", "0", "45"):
+        out = tmp_path / f"run{len(runs)}"
+        assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
+                     "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet",
+                     "--target-jitter", jitter]) == 0
+        runs[len(runs)] = torch.load(out / "last.pt", weights_only=True)["model"]
+    assert all(torch.equal(runs[0][k], runs[1][k]) for k in runs[0])  # seeded: the plain run repeats
+    assert not all(torch.equal(runs[0][k], runs[2][k]) for k in runs[0])
 
 
 def test_train_cli_without_the_speed_input_records_it_in_the_weights(tiny_set: Path, tmp_path: Path) -> None:
