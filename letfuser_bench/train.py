@@ -163,26 +163,30 @@ def _kind_shares(kinds: np.ndarray, weights: np.ndarray) -> dict[str, float]:
     return {name: round(float(weights[kinds == code].sum()) / total, 4) for code, name in enumerate(FRAME_KINDS)}
 
 
-LANEFOLLOW_INDEX = 3
-"""Model command index of LANEFOLLOW (``RoadOption.LANEFOLLOW − 1``), the command
-:func:`jitter_target_points` acts on."""
+STRAIGHT_LATERAL = 0.25
+"""A sample's labels keep straight when every label waypoint lies within this much [m] of the
+line straight ahead (at the expert's ~4 m/s about a 5° heading change over the 1.5 s horizon);
+:func:`jitter_target_points` acts on those."""
 
 
-def jitter_target_points(target: Any, command: Any, max_angle: float, generator: Any = None) -> Any:
-    """Target points ``(B, 2)`` [m] (code frame) with those of LANEFOLLOW samples turned about the
-    ego by a uniform random angle in ``[−max_angle, max_angle]`` [rad]; the distance is kept.
+def jitter_target_points(target: Any, waypoints: Any, max_angle: float, generator: Any = None) -> Any:
+    """Target points ``(B, 2)`` [m] (code frame) with those of the samples whose label
+    ``waypoints`` ``(B, K, 2)`` [m] keep straight (:data:`STRAIGHT_LATERAL`) turned about the ego by
+    a uniform random angle in ``[−max_angle, max_angle]`` [rad]; the distance is kept.
 
-    On a road with no junction the route point (one per 50 m) often lies across a bend; the
-    expert keeps its lane while the straight line to the point leaves it. A network that can
-    read the lane from the target point's bearing steers for the point (route 3 of town05
-    short: into the lamp post at the corner); with the bearing made noise on such samples, the
-    images must say where the lane goes. Turn commands keep their point: at a junction the
-    point says which exit to take.
+    The route point (one per 50 m) often lies across a bend or beyond a turn not yet begun
+    while the expert keeps its lane; a network that reads the lane from the point's bearing
+    steers for the point (route 3 of town05 short: into the lamp post at the corner). With the
+    bearing made noise wherever the expert goes straight, the images must say when the road
+    turns; where the expert turns, the point keeps its bearing, so it still says which way.
+    (The command cannot pick the samples: in these recordings 99 % of the turning frames carry
+    LANEFOLLOW, the junction's route point being passed at the junction's entry.)
     """
     import torch
 
+    straight = waypoints[:, :, 0].abs().amax(dim=1) < STRAIGHT_LATERAL
     angle = (torch.rand(target.shape[0], generator=generator) * 2.0 - 1.0) * max_angle
-    angle = torch.where(command == LANEFOLLOW_INDEX, angle, torch.zeros_like(angle))
+    angle = torch.where(straight, angle, torch.zeros_like(angle))
     c, s = torch.cos(angle).to(target.dtype), torch.sin(angle).to(target.dtype)
     x, y = target[:, 0], target[:, 1]
     return torch.stack([c * x - s * y, s * x + c * y], dim=1)
@@ -335,8 +339,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     the corner), so these frames teach it to keep to the lane until the road turns. One trial
     (5, three epochs from the shipped file) drove no better closed loop; see the README.
 
-    ``target_jitter`` > 0 [deg] (not the paper) turns the target point of every LANEFOLLOW
-    training sample about the ego by a uniform random angle of at most that much
+    ``target_jitter`` > 0 [deg] (not the paper) turns the target point of every training sample
+    whose labels keep straight about the ego by a uniform random angle of at most that much
     (:func:`jitter_target_points`); validation sees the recorded points.
 
     ``light_loss`` "bce" trains the red-light head with BCE on its logit instead of the
@@ -495,7 +499,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 hide = torch.rand(batch["speed"].shape[0]) < speed_dropout
                 batch["speed"] = batch["speed"].masked_fill(hide[:, None], 0.0)
             if target_jitter > 0.0:
-                batch["target_point"] = jitter_target_points(batch["target_point"], batch["command"],
+                batch["target_point"] = jitter_target_points(batch["target_point"], batch["waypoints"],
                                                              math.radians(target_jitter))
             out_ = _forward(model, batch)
             losses = task_losses(out_, batch, twice_differentiable=weighting == "mgn" and b == n_batches - 1,
@@ -682,8 +686,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="draw-weight factor in (0, 1000] of moving frames whose target point lies 15 deg or more "
                          "off the heading while the expert keeps straight (a route point beyond a bend; paper: 1)")
     ap.add_argument("--target-jitter", default="0",
-                    help="turn the target point of LANEFOLLOW training samples by a random angle of at most this "
-                         "many degrees in [0, 90], so the lane is read from the images (paper: 0)")
+                    help="turn the target point of training samples whose labels keep straight by a random angle of at "
+                         "most this many degrees in [0, 90], so the images say when to steer (paper: 0)")
     ap.add_argument("--red-start-weight", default="1",
                     help="draw-weight factor in [0, 1000] of standing frames that show a red or yellow light "
                          "while their labels move off (the light turns green after the frame; paper: 1)")

@@ -361,30 +361,33 @@ def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path:
         assert not bad.exists()
 
 
-def test_target_jitter_turns_lanefollow_points_only_and_keeps_their_distance() -> None:
-    from letfuser_bench.train import LANEFOLLOW_INDEX, jitter_target_points
+def test_target_jitter_turns_the_points_of_straight_samples_only_and_keeps_their_distance() -> None:
+    from letfuser_bench.train import STRAIGHT_LATERAL, jitter_target_points
 
     n = 4000
     target = torch.stack([torch.linspace(-20.0, 20.0, n), torch.linspace(-45.0, -5.0, n)], dim=1)
-    command = torch.where(torch.arange(n) % 2 == 0, LANEFOLLOW_INDEX, 0)  # LANEFOLLOW and LEFT
-    out = jitter_target_points(target, command, math.radians(30.0), torch.Generator().manual_seed(1))
-    follow = command == LANEFOLLOW_INDEX
-    assert torch.equal(out[~follow], target[~follow])  # a turn keeps its route point
+    ahead = torch.tensor([[0.0, -2.0], [0.1, -4.0], [-0.2, -6.0]])  # keeps straight
+    bending = torch.tensor([[0.1, -2.0], [0.3, -4.0], [0.7, -6.0]])  # the expert steers right
+    turns = torch.arange(n) % 2 == 1
+    waypoints = torch.where(turns[:, None, None], bending, ahead)
+    assert float(ahead[:, 0].abs().max()) < STRAIGHT_LATERAL < float(bending[:, 0].abs().max())
+    out = jitter_target_points(target, waypoints, math.radians(30.0), torch.Generator().manual_seed(1))
+    assert torch.equal(out[turns], target[turns])  # where the expert turns, the point says which way
     assert torch.allclose(out.norm(dim=1), target.norm(dim=1), atol=1e-4)
     turned = torch.atan2(out[:, 0], -out[:, 1]) - torch.atan2(target[:, 0], -target[:, 1])
-    turned = torch.rad2deg((turned + math.pi) % (2 * math.pi) - math.pi)[follow]
+    turned = torch.rad2deg((turned + math.pi) % (2 * math.pi) - math.pi)[~turns]
     assert turned.abs().max() <= 30.0 + 1e-3
     assert turned.min() < -25.0 and turned.max() > 25.0 and abs(float(turned.mean())) < 2.0  # uniform, both sides
-    again = jitter_target_points(target, command, math.radians(30.0), torch.Generator().manual_seed(1))
+    again = jitter_target_points(target, waypoints, math.radians(30.0), torch.Generator().manual_seed(1))
     assert torch.equal(out, again)
-    assert torch.equal(jitter_target_points(target, command, 0.0), target)
+    assert torch.equal(jitter_target_points(target, waypoints, 0.0), target)
 
 
 def test_train_cli_target_jitter_changes_what_the_network_learns(tiny_set: Path, tmp_path: Path) -> None:
-    from letfuser_bench.train import LANEFOLLOW_INDEX, main
+    from letfuser_bench.train import STRAIGHT_LATERAL, main
 
     train_set = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"}))
-    assert any(int(train_set[i]["command"]) == LANEFOLLOW_INDEX for i in range(len(train_set)))
+    assert any(float(train_set[i]["waypoints"][:, 0].abs().max()) < STRAIGHT_LATERAL for i in range(len(train_set)))
     runs = {}
     for jitter in ("0", "0", "45"):
         out = tmp_path / f"run{len(runs)}"
