@@ -342,6 +342,9 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     ``target_jitter`` > 0 [deg] (not the paper) turns the target point of every training sample
     whose labels keep straight about the ego by a uniform random angle of at most that much
     (:func:`jitter_target_points`); validation sees the recorded points.
+    One trial (30, three epochs from the shipped file) lowered the validation loss and the
+    lateral error on bend frames but under-steered at turns and drove far worse closed
+    loop; see the README.
 
     ``light_loss`` "bce" trains the red-light head with BCE on its logit instead of the
     paper's L1 on its probability (:func:`letfuser_bench.losses.red_light_loss`), in
