@@ -18,8 +18,9 @@ Each item (one saved frame with its three successors in the same route):
 and the expert stays put over the label horizon) and starting (standing, and the
 expert moves off within it), so training can re-weight them (``train --wait-weight``,
 ``--start-weight``); :meth:`LeTFuserDataset.frame_flags` marks the frames whose labels
-stop for a traffic light or turn (``--light-weight``, ``--turn-weight``), and the starting
-frames that still show a red light (``--red-start-weight``).
+stop for a traffic light or turn (``--light-weight``, ``--turn-weight``), the starting
+frames that still show a red light (``--red-start-weight``), and the moving frames whose
+target point lies aside while the expert keeps straight (``--bend-weight``).
 """
 from __future__ import annotations
 

@@ -3,7 +3,7 @@
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT] [--out DIR]
         [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N] [--epoch-frames N]
         [--speed-dropout P] [--no-speed-input] [--reset-best] [--wait-weight W] [--start-weight S]
-        [--light-weight L] [--turn-weight T] [--bend-weight B] [--red-start-weight R]
+        [--light-weight L] [--turn-weight T] [--bend-weight B] [--red-start-weight R] [--target-jitter D]
         [--light-loss l1|bce] [--tls-pool avg|max]
         [--lamp-classes [--lamp-weight W]] [--seg-balance W] [--model-options JSON] [--init WEIGHTS]
 
