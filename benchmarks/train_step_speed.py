@@ -1,15 +1,21 @@
 """Training step speed of LeTFuser: the hand-written segmentation loss beside the autograd ones.
 
 One step = forward, the task losses (L1s and segmentation), backward, AdamW step, on a batch of
-synthetic frames (the model's input shapes, random semantic labels). Three
+synthetic frames (the model's input shapes, random semantic labels). Four
 segmentation-loss implementations of the same value are timed in interleaved
 rounds, so machine noise hits them alike:
 
-* ``fast``: :class:`letfuser_bench.losses._SegmentationLoss` (what ``train`` uses);
+* ``numba``: :class:`letfuser_bench.losses._SegmentationLoss` with its numba kernels (what
+  ``train`` uses on a CPU);
+* ``torch``: the same class on torch ops (what ``train`` used before, and uses on a GPU);
 * ``autograd``: the twice-differentiable path of the same maths (``mgn``'s last batch);
-* ``one_hot``: the textbook BCE + Dice over an explicit one-hot map.
+* ``one_hot``: the textbook BCE + Dice over an explicit one-hot map;
+* ``before``: the step as it was before the numba kernels: ``torch`` with the decoder's sigmoid
+  taken in place on a view of its last GEMM, which made autograd copy the full-resolution map
+  back in the backward (``CopySlices``).
 
     python benchmarks/train_step_speed.py [--config lite] [--batch 20] [--rounds 3] [--threads 2]
+        [--device cpu|cuda|cuda:N]
 """
 from __future__ import annotations
 
@@ -22,12 +28,16 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+import types
+
 import torch
 import torch.nn.functional as F
 
 from agents.letfuser import build_model
+from agents.letfuser.model import LeTFuser, _up
 from agents.letfuser.config import IMAGE_HEIGHT, IMAGE_WIDTH, N_CLASSES
 from letfuser_bench.losses import segmentation_loss
+from letfuser_bench.train import batch_to, resolve_device
 
 
 def one_hot_segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 1e-7) -> torch.Tensor:
@@ -59,9 +69,22 @@ def synthetic_batch(batch: int, seed: int = 0) -> dict[str, torch.Tensor]:
     }
 
 
+def in_place_decode(self: LeTFuser, feats: list[torch.Tensor], down: torch.Tensor) -> torch.Tensor:
+    """``LeTFuser.decode_segmentation`` as it was: the sigmoid in place on a view (same values)."""
+    f1, f2, f3 = feats
+    ss = self.conv3_ss_f(f3)
+    ss = self.conv2_ss_f(torch.cat([_up(ss), f2], dim=1))
+    ss = self.conv1_ss_f(torch.cat([_up(ss), f1], dim=1))
+    ss = self.conv0_ss_f(torch.cat([_up(ss), down], dim=1))
+    return self.final_ss_f(_up(ss, self.config.down_stride)).sigmoid_()
+
+
 def step_seconds(model: torch.nn.Module, opt: torch.optim.Optimizer, batch: dict[str, torch.Tensor],
                  seg: Callable[[torch.Tensor, torch.Tensor], torch.Tensor]) -> float:
-    """Wall time [s] of one optimisation step with the given segmentation loss."""
+    """Wall time [s] of one optimisation step with the given segmentation loss (on a GPU, up to
+    the end of its queued kernels)."""
+    sync = torch.cuda.synchronize if batch["rgb"].device.type == "cuda" else (lambda: None)
+    sync()
     t = time.perf_counter()
     out = model(batch["rgb"], batch["depth"], batch["target_point"], batch["speed"], batch["command"])
     total = seg(out["segmentation"], batch["semantics"]) + F.l1_loss(out["waypoints"], batch["waypoints"])
@@ -71,6 +94,7 @@ def step_seconds(model: torch.nn.Module, opt: torch.optim.Optimizer, batch: dict
     opt.zero_grad(set_to_none=True)
     total.backward()
     opt.step()
+    sync()
     return time.perf_counter() - t
 
 
@@ -80,28 +104,48 @@ def main() -> None:
     ap.add_argument("--batch", type=int, default=20)
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--device", default="cpu", help="cpu, cuda or cuda:N")
     args = ap.parse_args()
+    try:
+        device = resolve_device(args.device)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
-    model = build_model(args.config)
+    model = build_model(args.config).to(device)
     model.train()
     opt = torch.optim.AdamW(model.parameters(), lr=1e-4, weight_decay=1e-3)
-    batch = synthetic_batch(args.batch)
-    variants: dict[str, Callable[[torch.Tensor, torch.Tensor], torch.Tensor]] = {
-        "fast": segmentation_loss,
-        "autograd": lambda p, y: segmentation_loss(p, y, twice_differentiable=True),
-        "one_hot": one_hot_segmentation_loss,
+    batch = batch_to(synthetic_batch(args.batch), device)
+    torch_loss = lambda p, y: segmentation_loss(p, y, backend="torch")  # noqa: E731
+    variants: dict[str, tuple[Callable[[torch.Tensor, torch.Tensor], torch.Tensor], bool]] = {
+        "numba": (lambda p, y: segmentation_loss(p, y, backend="numba"), False),
+        "torch": (torch_loss, False),
+        "autograd": (lambda p, y: segmentation_loss(p, y, twice_differentiable=True), False),
+        "one_hot": (one_hot_segmentation_loss, False),
+        "before": (torch_loss, True),
     }
-    for seg in variants.values():  # warm-up (allocator, kernels) of each variant
-        step_seconds(model, opt, batch, seg)
+    if device.type != "cpu":  # the numba kernels read CPU memory
+        del variants["numba"]
+
+    def timed(seg: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], in_place: bool) -> float:
+        if in_place:
+            model.decode_segmentation = types.MethodType(in_place_decode, model)  # type: ignore[method-assign]
+        try:
+            return step_seconds(model, opt, batch, seg)
+        finally:
+            model.__dict__.pop("decode_segmentation", None)
+
+    for seg, in_place in variants.values():  # warm-up (allocator, kernels) of each variant
+        timed(seg, in_place)
     times: dict[str, list[float]] = {k: [] for k in variants}
     for r in range(args.rounds):
-        for name, seg in variants.items():
-            times[name].append(step_seconds(model, opt, batch, seg))
+        for name, (seg, in_place) in variants.items():
+            times[name].append(timed(seg, in_place))
         print(f"round {r + 1}/{args.rounds}: " + ", ".join(f"{k} {v[-1]:.2f} s" for k, v in times.items()), flush=True)
-    fast = statistics.median(times["fast"])
-    print(f"\n{args.config}, batch {args.batch}, {args.threads} threads, median of {args.rounds} rounds")
-    print("| loss | s / step | frames / s | × fast |\n|---|---|---|---|")
+    fast = statistics.median(times[next(iter(times))])
+    print(f"\n{args.config}, batch {args.batch}, {device}, {args.threads} threads, median of {args.rounds} rounds")
+    print(f"| loss | s / step | frames / s | × {next(iter(times))} |\n|---|---|---|---|")
     for name, v in times.items():
         m = statistics.median(v)
         print(f"| {name} | {m:.2f} | {args.batch / m:.1f} | {m / fast:.2f} |")

@@ -38,7 +38,16 @@ import torch.nn.functional as F
 
 from letfuser_bench.lamps import lamp_loss
 
-__all__ = ["TASKS", "INITIAL_WEIGHTS", "LIGHT_LOSSES", "task_losses", "red_light_loss", "TaskWeighting",
+try:
+    from letfuser_bench import _seg_loss_kernels as _kernels
+except ImportError:  # pragma: no cover - numba missing
+    _kernels = None
+
+SEGMENTATION_BACKENDS: tuple[str, ...] = ("auto", "numba", "torch")
+"""How the first-order segmentation loss is computed: ``numba`` (two fused passes over the scores),
+``torch`` (the torch ops of the same maths) or ``auto`` (numba for float32 CPU scores, else torch)."""
+
+__all__ = ["TASKS", "INITIAL_WEIGHTS", "LIGHT_LOSSES", "SEGMENTATION_BACKENDS", "segmentation_loss", "task_losses", "red_light_loss", "TaskWeighting",
            "shared_parameters", "dice_loss", "segmentation_bce", "balanced_segmentation_bce"]
 
 TASKS: tuple[str, ...] = ("seg", "wp", "steer", "throttle", "brake", "red_light", "stop_sign", "speed")
@@ -73,42 +82,74 @@ def segmentation_bce(prob: torch.Tensor, labels: torch.Tensor, eps: float = 1e-6
 class _SegmentationLoss(torch.autograd.Function):
     """BCE (mean) + (1 − Dice) of clamped scores against one-hot labels, with a hand-written
     backward: at 23 × 160 × 768 scores per frame, autograd's chain of clamp, log1p, gather and
-    sum backward passes is most of a ``lite`` training step on a CPU."""
+    sum backward passes is most of a ``lite`` training step on a CPU. ``use_numba`` takes both
+    passes in :mod:`letfuser_bench._seg_loss_kernels` (float64 sums; the torch ops' float32 sums
+    agree to about 1e-6 of the value)."""
 
     @staticmethod
-    def forward(ctx, prob: torch.Tensor, labels: torch.Tensor, eps: float, smooth: float) -> torch.Tensor:
-        per_sample, p_true = segmentation_bce(prob, labels, eps)
+    def forward(ctx, prob: torch.Tensor, labels: torch.Tensor, eps: float, smooth: float,
+                use_numba: bool = False) -> torch.Tensor:
         n = prob.numel()
+        ctx.eps, ctx.smooth, ctx.use_numba = eps, smooth, use_numba
+        if use_numba:
+            p_np, lab_np = prob.detach().contiguous().numpy(), labels.contiguous().numpy()
+            log_sum, p_sum, inter = _kernels.segmentation_sums(p_np, lab_np, eps, torch.get_num_threads())
+            denom = p_sum + float(labels.numel()) + smooth
+            ctx.save_for_backward(prob, labels)
+            ctx.inter, ctx.denom = inter, denom
+            return prob.new_tensor(-log_sum / n + 1.0 - (2.0 * inter + smooth) / denom)
+        per_sample, p_true = segmentation_bce(prob, labels, eps)
         p_sum = prob.clamp(eps, 1.0 - eps).sum()
         denom = p_sum + float(labels.numel()) + smooth
         inter = p_true.sum()
         ctx.save_for_backward(prob, labels, p_true, inter, denom)
-        ctx.eps, ctx.smooth = eps, smooth
         return per_sample.sum() / n + 1.0 - (2.0 * inter + smooth) / denom
 
     @staticmethod
     def backward(ctx, grad_out: torch.Tensor):
+        eps, n = ctx.eps, ctx.saved_tensors[0].numel()
+        if ctx.use_numba:
+            prob, labels = ctx.saved_tensors
+            common = (2.0 * ctx.inter + ctx.smooth) / ctx.denom**2
+            grad = torch.empty_like(prob, memory_format=torch.contiguous_format)
+            _kernels.segmentation_gradient(prob.detach().contiguous().numpy(), labels.contiguous().numpy(), eps,
+                                           1.0 / n, common, -2.0 / ctx.denom, float(grad_out), torch.get_num_threads(),
+                                           grad.numpy())
+            return grad, None, None, None, None
         prob, labels, p_true, inter, denom = ctx.saved_tensors
-        eps, n = ctx.eps, prob.numel()
         lab = labels.clamp(0, prob.shape[1] - 1).unsqueeze(1)
         common = (2.0 * inter + ctx.smooth) / denom**2  # ∂(1 − Dice)/∂p for every score
         # every score: ∂BCE/∂p = 1 / (N (1 − p)); the true class: −1 / (N p), and Dice adds −2 / denom
         grad = torch.rsub(prob.clamp(eps, 1.0 - eps), 1.0).reciprocal_().mul_(1.0 / n).add_(common)
         grad.scatter_(1, lab, p_true.reciprocal().mul_(-1.0 / n).add_(common - 2.0 / denom))
         grad.masked_fill_((prob - 0.5).abs_() > 0.5 - eps, 0.0)  # clamp: no gradient outside [eps, 1 − eps]
-        return grad.mul_(grad_out), None, None, None
+        return grad.mul_(grad_out), None, None, None, None
+
+
+def _numba_applies(prob: torch.Tensor, labels: torch.Tensor, backend: str) -> bool:
+    if backend not in SEGMENTATION_BACKENDS:
+        raise ValueError(f"segmentation backend must be one of {', '.join(SEGMENTATION_BACKENDS)}, not {backend!r}")
+    fits = (_kernels is not None and prob.device.type == "cpu" and labels.device.type == "cpu"
+            and prob.dtype == torch.float32 and labels.dtype == torch.int64 and prob.dim() == 4
+            and tuple(labels.shape) == (prob.shape[0], *prob.shape[2:]))
+    if backend == "numba" and not fits:
+        raise ValueError("the numba segmentation loss needs float32 CPU scores (B, C, H, W), int64 CPU labels "
+                         "(B, H, W) and numba installed; use backend 'auto' or 'torch'")
+    return fits and backend != "torch"
 
 
 def segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 1e-7,
-                      twice_differentiable: bool = False) -> torch.Tensor:
+                      twice_differentiable: bool = False, backend: str = "auto") -> torch.Tensor:
     """BCE (mean over every score) + (1 − Dice over the batch) against the one-hot labels,
     scores clamped to [1e-6, 1 − 1e-6].
 
     The fast path's backward is first-order only; ``twice_differentiable`` builds the same
-    value from autograd operations (for a second-order step such as ``mgn``'s).
+    value from autograd operations (for a second-order step such as ``mgn``'s). ``backend``
+    (:data:`SEGMENTATION_BACKENDS`) picks how the fast path computes.
     """
     if not twice_differentiable:
-        return _SegmentationLoss.apply(prob, labels, 1e-6, smooth)
+        use_numba = _numba_applies(prob, labels, backend)
+        return _SegmentationLoss.apply(prob, labels, 1e-6, smooth, use_numba)
     per_sample, p_true = segmentation_bce(prob, labels)
     dice = 1.0 - (2.0 * p_true.sum() + smooth) / (prob.clamp(1e-6, 1 - 1e-6).sum() + float(labels.numel()) + smooth)
     return per_sample.sum() / prob.numel() + dice
@@ -253,10 +294,11 @@ class TaskWeighting:
             raise ValueError(f"unknown weighting {mode!r}; valid: mgn, gradnorm, none")
         self.mode = mode
         self.alpha = alpha
-        self.weights = torch.nn.Parameter(torch.tensor(INITIAL_WEIGHTS))
+        self.theta = shared_parameters(model)
+        self.device = self.theta[0].device  # the weights live beside the network (CPU or GPU)
+        self.weights = torch.nn.Parameter(torch.tensor(INITIAL_WEIGHTS, device=self.device))
         self.initial_sum = float(sum(INITIAL_WEIGHTS))
         self.optimizer = torch.optim.SGD([self.weights], lr=lr)
-        self.theta = shared_parameters(model)
         self.initial_losses: torch.Tensor | None = None
 
     def total(self, losses: dict[str, torch.Tensor]) -> torch.Tensor:
@@ -268,12 +310,12 @@ class TaskWeighting:
         norms = []
         for i, t in enumerate(TASKS):
             if t == "stop_sign":
-                norms.append(torch.zeros(()))
+                norms.append(torch.zeros((), device=self.device))
                 continue
             theta = self.theta[0] if t in _BACKBONE_TASKS else self.theta[1]
             target = self.weights[i] * losses[t] if weighted else losses[t]
             g = torch.autograd.grad(target, theta, retain_graph=True, create_graph=create_graph, allow_unused=True)[0]
-            norms.append(torch.zeros(()) if g is None else g.norm())
+            norms.append(torch.zeros((), device=self.device) if g is None else g.norm())
         return torch.stack(norms)
 
     def step(self, losses: dict[str, torch.Tensor], first_batch: bool, last_batch: bool) -> dict[str, Any]:
@@ -289,7 +331,7 @@ class TaskWeighting:
         weighted = self.mode == "gradnorm"
         g = self._norms(losses, weighted=weighted, create_graph=True)
         ratio = l_now / self.initial_losses
-        active = torch.tensor([t != "stop_sign" for t in TASKS])
+        active = torch.tensor([t != "stop_sign" for t in TASKS], device=self.device)
         r = ratio / ratio[active].mean()
         g_bar = g[active].mean()
         if self.mode == "mgn":

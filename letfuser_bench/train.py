@@ -6,6 +6,7 @@
         [--light-weight L] [--turn-weight T] [--bend-weight B] [--red-start-weight R] [--target-jitter D]
         [--light-loss l1|bce] [--tls-pool avg|max]
         [--lamp-classes [--lamp-weight W]] [--seg-balance W] [--model-options JSON] [--init WEIGHTS]
+        [--device cpu|cuda|cuda:N] [--workers N] [--threads N]
 
 Training uses every town but the evaluation town (town05); validation uses the
 town05 recordings (if there are none, the last 10 % of the training routes).
@@ -16,6 +17,13 @@ improvement; the best model by validation loss is kept as
 needed to resume (loaded with ``torch.load(weights_only=True)``).
 ``<out>/log.jsonl`` has per-epoch task losses, loss weights and the task
 metrics of the paper's Table 3; ``<out>/curves.png`` plots them.
+
+``--device cuda`` trains on a GPU (``--config paper`` is a GPU job: about 66 s per step of 20
+frames on 2 CPU cores). The network is built and initialised on the CPU and then moved, and the
+random draws of the data (epoch sampling, speed dropout, target jitter) stay on the CPU, so a GPU
+run starts from the same weights and sees the same samples as a CPU run; its float results differ
+(other kernels). Checkpoints and weights files are device-free: a run trained on a GPU resumes,
+validates and drives on a CPU.
 """
 from __future__ import annotations
 
@@ -31,7 +39,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["main", "train", "task_metrics", "segmentation_confusion", "segmentation_iou", "IOU_CLASSES", "TrainConfig", "kind_sampling_weights", "draw_weights", "epoch_sampler",
+__all__ = ["main", "train", "resolve_device", "batch_to", "task_metrics", "segmentation_confusion", "segmentation_iou", "IOU_CLASSES", "TrainConfig", "kind_sampling_weights", "draw_weights", "epoch_sampler",
            "dataset_kinds", "dataset_flags"]
 
 
@@ -98,6 +106,37 @@ def segmentation_iou(confusion: np.ndarray) -> dict[str, float]:
 
 def _forward(model, batch):
     return model(batch["rgb"], batch["depth"], batch["target_point"], batch["speed"], batch["command"])
+
+
+def resolve_device(text: str) -> Any:
+    """The ``torch.device`` that ``--device TEXT`` names, or a ValueError naming the problem and
+    the fix: an unknown name, or a device this machine's torch build cannot reach."""
+    import torch
+
+    try:
+        device = torch.device(text)
+    except (RuntimeError, ValueError, TypeError):
+        raise ValueError(f"--device {text!r}: give cpu, cuda or cuda:N") from None
+    if device.type == "cpu":
+        return device
+    if device.type != "cuda":
+        raise ValueError(f"--device {text!r}: give cpu, cuda or cuda:N")
+    if not torch.cuda.is_available():
+        raise ValueError(f"--device {text}: this torch build ({torch.__version__}) sees no CUDA device; train "
+                         f"with --device cpu, or on a machine with an NVIDIA GPU and a CUDA build of torch")
+    count = torch.cuda.device_count()
+    if device.index is not None and device.index >= count:
+        raise ValueError(f"--device {text}: this machine has {count} CUDA device(s), cuda:0 to cuda:{count - 1}")
+    return torch.device("cuda", torch.cuda.current_device() if device.index is None else device.index)
+
+
+def batch_to(batch: dict[str, Any], device: Any) -> dict[str, Any]:
+    """``batch`` with every tensor on ``device`` (the same dict's tensors when they are there already)."""
+    import torch
+
+    non_blocking = getattr(device, "type", "cpu") == "cuda"
+    return {k: v.to(device, non_blocking=non_blocking) if isinstance(v, torch.Tensor) else v
+            for k, v in batch.items()}
 
 
 def kind_sampling_weights(kinds: np.ndarray, wait_weight: float, start_weight: float) -> np.ndarray:
@@ -284,8 +323,11 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
           tls_pool: str = "avg", red_start_weight: float = 1.0, lamp_classes: bool = False,
           lamp_weight: float = 0.25, seg_balance: float = 0.0,
           model_options: dict[str, Any] | None = None, bend_weight: float = 1.0,
-          target_jitter: float = 0.0) -> dict[str, Any]:
+          target_jitter: float = 0.0, device: str = "cpu") -> dict[str, Any]:
     """Train and return the final log entry.
+
+    ``device`` (``"cpu"``, ``"cuda"``, ``"cuda:N"``) is where the network trains and validates; see
+    the module docstring.
 
     ``epoch_frames`` > 0 makes an epoch a fresh random draw of that many training frames
     (without replacement), so validation, the plateau scheduler, early stopping and
@@ -435,6 +477,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         if trained_pool != tls_pool:
             raise ValueError(f"--resume {resume}: the checkpoint's red-light head pools by {trained_pool}; "
                              f"give --tls-pool {trained_pool} to continue it")
+    dev = resolve_device(device)
     torch.manual_seed(seed)
     try:
         model = build_model(config, speed_input=speed_input, tls_pool=tls_pool, **model_options)
@@ -442,6 +485,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
         raise ValueError(f"--model-options {json.dumps(model_options)}: {exc}; give fields of "
                          f"agents.letfuser.config.LeTFuserConfig with valid values") from None
     init_changes, init_fresh = _init_from(model, init, tuple(model_options)) if init else ([], [])
+    model.to(dev)
     rng = np.random.default_rng(seed)
     out_dir = Path(out)
     train_folders = route_folders(data, exclude={"town05"})
@@ -467,9 +511,10 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                            bend_weight)
     sampler = epoch_sampler(weights, per_epoch, gen)
     kind_shares, flag_shares = _kind_shares(kinds, weights), _flag_shares(flags, weights)
+    pin = dev.type == "cuda"
     train_loader = DataLoader(train_set, batch_size=batch_size, sampler=sampler, num_workers=workers,
-                              drop_last=per_epoch > batch_size)
-    val_loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, num_workers=workers)
+                              drop_last=per_epoch > batch_size, pin_memory=pin)
+    val_loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, num_workers=workers, pin_memory=pin)
     opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=TrainConfig.weight_decay)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=TrainConfig.plateau_factor,
                                                        patience=TrainConfig.plateau_patience, min_lr=TrainConfig.min_lr)
@@ -487,6 +532,8 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
             sched.best, sched.num_bad_epochs, sched.cooldown_counter = sched.mode_worse, 0, 0
         if "rng" in ckpt:  # dropout and drop-path draws continue as if never interrupted
             torch.set_rng_state(ckpt["rng"])
+        if dev.type == "cuda" and "cuda_rng" in ckpt:
+            torch.cuda.set_rng_state(ckpt["cuda_rng"], dev)
     out_dir.mkdir(parents=True, exist_ok=True)  # only once every input has been checked
     log_path = out_dir / "log.jsonl"
     entry: dict[str, Any] = {}
@@ -504,6 +551,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
             if target_jitter > 0.0:
                 batch["target_point"] = jitter_target_points(batch["target_point"], batch["waypoints"],
                                                              math.radians(target_jitter))
+            batch = batch_to(batch, dev)
             out_ = _forward(model, batch)
             losses = task_losses(out_, batch, twice_differentiable=weighting == "mgn" and b == n_batches - 1,
                                  light_loss=light_loss, lamp_weight=lamp_weight, seg_balance=seg_balance)
@@ -516,7 +564,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 sums[t] += float(losses[t].detach())
             bar.set_postfix_str(f"loss {float(total.detach()):.3f}")
         train_losses = {t: v / max(n_batches, 1) for t, v in sums.items()}
-        val_losses, metrics = evaluate(model, val_loader, light_loss, lamp_weight, seg_balance)
+        val_losses, metrics = evaluate(model, val_loader, light_loss, lamp_weight, seg_balance, dev)
         val_total = sum(val_losses.values())
         sched.step(val_total)
         improved = val_total < best - 1e-9
@@ -539,15 +587,18 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                  "bend_weight": bend_weight, "flag_shares": flag_shares, "target_jitter": target_jitter,
                  "speed_input": speed_input, "light_loss": light_loss, "init": init, "init_changes": init_changes,
                  "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight,
-                 "seg_balance": seg_balance, "model_options": model_options, "init_fresh": init_fresh}
+                 "seg_balance": seg_balance, "model_options": model_options, "init_fresh": init_fresh,
+                 "device": str(dev)}
         with log_path.open("a") as f:
             f.write(json.dumps(entry) + "\n")
-        torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
-                    "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
-                    "since_best": since_best, "rng": torch.get_rng_state(), "speed_input": speed_input,
-                    "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight,
-                    "seg_balance": seg_balance, "model_options": model_options},
-                   out_dir / "last.pt.tmp")
+        state = {"model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
+                 "task_weights": mtl.weights.detach().clone(), "epoch": epoch, "best": best,
+                 "since_best": since_best, "rng": torch.get_rng_state(), "speed_input": speed_input,
+                 "tls_pool": tls_pool, "lamp_classes": lamp_classes, "lamp_weight": lamp_weight,
+                 "seg_balance": seg_balance, "model_options": model_options}
+        if dev.type == "cuda":
+            state["cuda_rng"] = torch.cuda.get_rng_state(dev)
+        torch.save(_to_cpu(state), out_dir / "last.pt.tmp")
         os.replace(out_dir / "last.pt.tmp", out_dir / "last.pt")
         plot_curves(log_path, out_dir / "curves.png")
         if not quiet:
@@ -558,20 +609,36 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
     return entry
 
 
+def _to_cpu(obj: Any) -> Any:
+    """``obj`` (nested dicts, lists, tuples) with every tensor moved to the CPU, so a checkpoint
+    written on a GPU loads anywhere."""
+    import torch
+
+    if isinstance(obj, torch.Tensor):
+        return obj.detach().cpu() if obj.device.type != "cpu" else obj
+    if isinstance(obj, dict):
+        return {k: _to_cpu(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return type(obj)(_to_cpu(v) for v in obj)
+    return obj
+
+
 def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0,
-             seg_balance: float = 0.0) -> tuple[dict[str, float], dict[str, float]]:
+             seg_balance: float = 0.0, device: Any = None) -> tuple[dict[str, float], dict[str, float]]:
     """Mean task losses (the red light's by ``light_loss``, the lamp loss's by ``lamp_weight``,
     the segmentation's with ``seg_balance`` times the class-balanced BCE)
     and the Table 3 metrics on a loader, plus the segmentation's IoU over the whole loader
     (:func:`segmentation_iou`: ``mIoU_SEG``, ``IoU_vehicle`` …; BCE_SEG alone hides a decoder
     that never predicts the small classes); with ``lamp_weight`` > 0 also the lit-lamp Dice
-    per colour (``Dice_lamp_red`` …)."""
+    per colour (``Dice_lamp_red`` …). ``device`` (default: the model's) is where the batches go."""
     import torch
 
     from letfuser_bench.lamps import LAMP_CLASSES
     from letfuser_bench.losses import TASKS, task_losses
 
     model.eval()
+    if device is None:
+        device = next(model.parameters()).device
     sums = {t: 0.0 for t in TASKS}
     lamp_sums = np.zeros((2, len(LAMP_CLASSES)))  # Σ p·t, Σ p + Σ t per colour
     confusion = np.zeros((23, 23), np.int64)
@@ -579,6 +646,7 @@ def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0,
     n_batches = 0
     with torch.inference_mode():
         for batch in loader:
+            batch = batch_to(batch, device)
             o = _forward(model, batch)
             for t, v in task_losses(o, batch, light_loss=light_loss, lamp_weight=lamp_weight,
                                     seg_balance=seg_balance).items():
@@ -713,6 +781,7 @@ def main(argv: list[str] | None = None) -> int:
                          'and the red-light pooling have their own flags)')
     ap.add_argument("--init", default=None,
                     help="start from this weights file (.safetensors) with a fresh optimiser (fine-tuning)")
+    ap.add_argument("--device", default="cpu", help="where to train: cpu, cuda or cuda:N (paper: a GPU)")
     ap.add_argument("--workers", default="0", help="data-loader processes")
     ap.add_argument("--threads", default="0", help="torch threads (0 = default)")
     ap.add_argument("--quiet", action="store_true")
@@ -770,6 +839,7 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"--data {args.data}: no such folder")
         if args.resume and not Path(args.resume).is_file():
             raise ValueError(f"--resume {args.resume}: no such checkpoint")
+        resolve_device(args.device)
         if args.init and not Path(args.init).is_file():
             raise ValueError(f"--init {args.init}: no such weights file (give a .safetensors written by train, "
                              f"e.g. RUN/best.safetensors)")
@@ -790,7 +860,8 @@ def main(argv: list[str] | None = None) -> int:
                       red_start_weight=kind_weights["--red-start-weight"],
                       tls_pool=args.tls_pool, lamp_classes=args.lamp_classes,
                       lamp_weight=lamp_weight, seg_balance=seg_balance, model_options=model_options,
-                      bend_weight=kind_weights["--bend-weight"], target_jitter=target_jitter)
+                      bend_weight=kind_weights["--bend-weight"], target_jitter=target_jitter,
+                      device=args.device)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

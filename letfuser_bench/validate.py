@@ -1,7 +1,7 @@
 """Validation metrics of a weights file: ``python -m letfuser_bench.validate``.
 
     python -m letfuser_bench.validate WEIGHTS.safetensors --data DIR [--val-frames 600]
-        [--batch-size 20] [--light-loss l1|bce] [--threads N]
+        [--batch-size 20] [--light-loss l1|bce] [--threads N] [--device cpu|cuda|cuda:N]
 
 Scores a network on the validation split that ``train`` uses (the town05 recordings of
 ``DIR``; ``--val-frames N`` takes N evenly spaced frames, as ``train --val-frames`` does; the
@@ -28,10 +28,10 @@ __all__ = ["main", "validate"]
 
 
 def validate(weights: str, data: str, val_frames: int = 0, light_loss: str = "l1",
-             quiet: bool = True, batch_size: int = 20) -> dict[str, Any]:
+             quiet: bool = True, batch_size: int = 20, device: str = "cpu") -> dict[str, Any]:
     """``{"weights", "val_frames", "val", "val_total", "metrics"}`` of ``weights`` on ``data``'s
-    validation split (see the module docstring). Raises ``ValueError`` (or the agent's
-    ``WeightsError``) on bad input."""
+    validation split (see the module docstring), computed on ``device``. Raises ``ValueError``
+    (or the agent's ``WeightsError``) on bad input."""
     from torch.utils.data import DataLoader, Subset
     from tqdm import tqdm
 
@@ -39,7 +39,7 @@ def validate(weights: str, data: str, val_frames: int = 0, light_loss: str = "l1
     from agents.letfuser.weights import read_weights_config, sidecar_path
     from letfuser_bench.dataset import LeTFuserDataset, route_folders
     from letfuser_bench.losses import LIGHT_LOSSES
-    from letfuser_bench.train import _json_numbers, evaluate
+    from letfuser_bench.train import _json_numbers, evaluate, resolve_device
 
     if light_loss not in LIGHT_LOSSES:
         raise ValueError(f"--light-loss {light_loss!r}: valid are {', '.join(LIGHT_LOSSES)}")
@@ -47,8 +47,10 @@ def validate(weights: str, data: str, val_frames: int = 0, light_loss: str = "l1
     if not folders:
         raise ValueError(f"--data {data}: no finished town05 routes to validate on; record some with "
                          f"python -m letfuser_bench.collect --towns town05 --out {data}")
+    dev = resolve_device(device)
     model = build_model(read_weights_config(weights))
     load_weights(model, weights)
+    model.to(dev)
     extra = _training_record(sidecar_path(weights))
     lamp_classes = bool(extra.get("lamp_classes", False))
     lamp_weight = float(extra.get("lamp_weight", 0.25)) if lamp_classes else 0.0
@@ -56,9 +58,9 @@ def validate(weights: str, data: str, val_frames: int = 0, light_loss: str = "l1
     val_set: Any = LeTFuserDataset(folders, lamp_classes=lamp_classes)
     if val_frames and len(val_set) > val_frames:
         val_set = Subset(val_set, np.linspace(0, len(val_set) - 1, val_frames).round().astype(int).tolist())
-    loader = DataLoader(val_set, batch_size=batch_size, shuffle=False)
+    loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, pin_memory=dev.type == "cuda")
     batches = tqdm(loader, desc="validate", disable=quiet, file=sys.stderr, dynamic_ncols=True, unit="batch")
-    losses, metrics = evaluate(model, batches, light_loss, lamp_weight, seg_balance)
+    losses, metrics = evaluate(model, batches, light_loss, lamp_weight, seg_balance, dev)
     return {"weights": str(weights), "val_frames": len(val_set), "lamp_classes": lamp_classes,
             "seg_balance": seg_balance, "val": losses,
             "val_total": sum(losses.values()), "metrics": _json_numbers(metrics)}
@@ -84,6 +86,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--batch-size", default="20", help="frames per batch (train's default: 20)")
     ap.add_argument("--light-loss", default="l1", help="red-light loss to report: l1 (paper) or bce")
     ap.add_argument("--threads", default="0", help="torch threads (0 = default)")
+    ap.add_argument("--device", default="cpu", help="where to run the network: cpu, cuda or cuda:N")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
     try:
@@ -98,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
 
             torch.set_num_threads(threads)
         result = validate(args.weights, args.data, val_frames, args.light_loss, quiet=args.quiet,
-                          batch_size=batch_size)
+                          batch_size=batch_size, device=args.device)
     except (ValueError, AgentInputError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

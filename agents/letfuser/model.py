@@ -150,7 +150,13 @@ class LeTFuser(nn.Module):
         ss = self.conv2_ss_f(torch.cat([_up(ss), f2], dim=1))
         ss = self.conv1_ss_f(torch.cat([_up(ss), f1], dim=1))
         ss = self.conv0_ss_f(torch.cat([_up(ss), down], dim=1))
-        return self.final_ss_f(_up(ss, self.config.down_stride)).sigmoid_()
+        logits = self.final_ss_f(_up(ss, self.config.down_stride))
+        if logits.requires_grad:
+            # out of place: the logits are a view of the 1×1 conv's GEMM output, and an in-place
+            # op on a view makes autograd copy the whole map back (CopySlices) in the backward,
+            # 0.7 s of a 2.8 s ``lite`` training step on 2 CPU cores; the values are the same
+            return torch.sigmoid(logits)
+        return logits.sigmoid_()
 
     @staticmethod
     def _check_inputs(

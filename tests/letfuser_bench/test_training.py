@@ -164,6 +164,52 @@ def test_segmentation_loss_equals_bce_plus_dice_on_the_one_hot_map(twice: bool) 
     assert ours_p.grad[0, 0, 0, 0] == 0.0 and ours_p.grad[1, 2, 3, 4] == 0.0
 
 
+def test_numba_segmentation_loss_matches_the_paper_loss_and_the_thread_count_does_not_matter() -> None:
+    """The numba kernels (train's CPU path for float32 scores) give the one-hot BCE + Dice's value
+    and gradient, the torch ops' to float32 rounding, and the same bits on 1, 2 or 3 threads."""
+    import torch.nn.functional as F
+
+    from letfuser_bench.losses import dice_loss, segmentation_loss
+
+    torch.manual_seed(1)
+    p = torch.rand(3, 23, 7, 11)
+    p[0, 0, 0, 0], p[1, 2, 3, 4], p[2, 3, 3, 3] = 0.0, 1.0, 1e-8  # outside the clamp: no gradient
+    labels = torch.randint(0, 23, (3, 7, 11))
+    labels[0, 0, :3] = torch.tensor([-1, 23, 40])  # out of range: clamped to 0 and 22, as the torch path does
+    ref_p = p.double().requires_grad_()
+    lo, hi = (float(np.float32(v)) for v in (1e-6, 1 - 1e-6))  # float32 scores are clamped in float32
+    clamped = ref_p.clamp(lo, hi)
+    onehot = F.one_hot(labels.clamp(0, 22), 23).permute(0, 3, 1, 2).double()
+    ref = F.binary_cross_entropy(clamped, onehot) + dice_loss(clamped, onehot)
+    (2.5 * ref).backward()
+
+    def run(backend: str, threads: int) -> tuple[float, torch.Tensor]:
+        before = torch.get_num_threads()
+        torch.set_num_threads(threads)
+        try:
+            x = p.clone().requires_grad_()
+            loss = segmentation_loss(x, labels, backend=backend)
+            (2.5 * loss).backward()
+            return float(loss.detach()), x.grad
+        finally:
+            torch.set_num_threads(before)
+
+    value, grad = run("numba", 2)
+    assert value == pytest.approx(float(ref.detach()), rel=1e-6)
+    assert torch.allclose(grad.double(), ref_p.grad, rtol=1e-5, atol=1e-12)
+    assert grad[0, 0, 0, 0] == 0.0 and grad[1, 2, 3, 4] == 0.0 and grad[2, 3, 3, 3] == 0.0
+    t_value, t_grad = run("torch", 2)
+    assert value == pytest.approx(t_value, rel=1e-6) and torch.allclose(grad, t_grad, rtol=1e-5, atol=1e-12)
+    for threads in (1, 3):
+        v, g = run("numba", threads)
+        assert v == value and torch.equal(g, grad), threads
+    assert float(segmentation_loss(p, labels).detach()) == value  # auto picks numba for float32 CPU scores
+    with pytest.raises(ValueError, match="float32 CPU scores"):
+        segmentation_loss(p.double(), labels, backend="numba")
+    with pytest.raises(ValueError, match="auto, numba, torch"):
+        segmentation_loss(p, labels, backend="fast")
+
+
 def test_routes_the_expert_did_not_complete_are_left_out(tiny_set: Path, tmp_path: Path) -> None:
     import shutil
 
@@ -829,3 +875,74 @@ def test_train_cli_cvt_stage_options_from_a_weights_file(tiny_set: Path, tmp_pat
         assert main(common + ["--out", str(bad), "--epochs", "1", "--model-options", value]) == 2
         err = capsys.readouterr().err
         assert problem in err and err.count("\n") == 1 and not bad.exists()
+
+
+def test_train_cli_device_flag_trains_where_it_is_told_and_names_an_unreachable_device(
+        tiny_set: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    """``--device cpu`` is the default run bit for bit and is logged; a device this machine cannot
+    reach (no CUDA here, or an unknown name) exits 2 with the fix, before anything is written."""
+    from letfuser_bench.train import main, resolve_device
+
+    common = ["--config", "lite", "--data", str(tiny_set), "--batch-size", "2", "--epoch-frames", "2",
+              "--val-frames", "2", "--epochs", "1", "--quiet"]
+    assert main(common + ["--out", str(tmp_path / "default")]) == 0
+    assert main(common + ["--out", str(tmp_path / "cpu"), "--device", "cpu"]) == 0
+    logs = [json.loads((tmp_path / k / "log.jsonl").read_text()) for k in ("default", "cpu")]
+    assert logs[0]["device"] == logs[1]["device"] == "cpu"
+    assert logs[0]["val_total"] == logs[1]["val_total"]
+    from agents.letfuser.weights import read_weights
+
+    a, b = (read_weights(tmp_path / k / "best.safetensors")[0] for k in ("default", "cpu"))
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    capsys.readouterr()
+    bad = [("tpu", "give cpu, cuda or cuda:N"), ("cuda:x", "give cpu, cuda or cuda:N")]
+    if not torch.cuda.is_available():
+        bad.append(("cuda", "--device cpu"))
+    else:
+        bad.append((f"cuda:{torch.cuda.device_count()}", "CUDA device(s)"))
+    for device, fix in bad:
+        out = tmp_path / f"bad_{device.replace(':', '_')}"
+        assert main(common + ["--out", str(out), "--device", device]) == 2
+        err = capsys.readouterr().err
+        assert f"--device {device}" in err.replace("'", "") and fix in err and err.count("\n") == 1, err
+        assert not out.exists()
+        with pytest.raises(ValueError):
+            resolve_device(device)
+    assert resolve_device("cpu") == torch.device("cpu")
+
+
+def test_validate_cli_names_an_unreachable_device(tiny_set: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    from agents.letfuser import build_model, save_weights
+    from letfuser_bench.validate import main
+
+    weights = save_weights(build_model("lite"), tmp_path / "w.safetensors")
+    assert main([str(weights), "--data", str(tiny_set), "--val-frames", "2", "--device", "tpu", "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "--device 'tpu'" in err and err.count("\n") == 1
+
+
+def test_task_weights_live_on_the_networks_device() -> None:
+    """The MGN / GradNorm weights are made beside the network, so a GPU run never mixes devices
+    (the meta device stands in for a GPU here: it refuses to mix with CPU tensors as CUDA does)."""
+    from agents.letfuser import build_model
+
+    model = build_model("lite").to("meta")
+    for mode in ("mgn", "gradnorm", "none"):
+        w = TaskWeighting(mode, model, lr=1e-4)
+        assert w.weights.device.type == "meta" and w.device.type == "meta"
+    assert TaskWeighting("mgn", build_model("lite"), lr=1e-4).weights.device.type == "cpu"
+
+
+def test_batches_move_to_the_device_and_checkpoints_come_back_to_the_cpu() -> None:
+    from letfuser_bench.train import _to_cpu, batch_to
+
+    batch = {"rgb": torch.zeros(1, 3, 2, 2), "command": torch.tensor([1]), "name": "route0"}
+    moved = batch_to(batch, torch.device("meta"))
+    assert moved["rgb"].device.type == "meta" and moved["command"].device.type == "meta"
+    assert moved["name"] == "route0" and batch["rgb"].device.type == "cpu"
+    state = {"model": {"w": torch.ones(2, device="meta")}, "opt": [torch.zeros(1)], "epoch": 3}
+    with pytest.raises(NotImplementedError):  # a meta tensor holds no data to copy; the walk reaches it
+        _to_cpu(state)
+    plain = {"model": {"w": torch.ones(2)}, "opt": (torch.zeros(1),), "epoch": 3}
+    back = _to_cpu(plain)
+    assert back["epoch"] == 3 and isinstance(back["opt"], tuple) and torch.equal(back["model"]["w"], torch.ones(2))

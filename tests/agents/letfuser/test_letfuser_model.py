@@ -84,6 +84,20 @@ def test_gradients_reach_every_parameter(inputs) -> None:
     assert not zero, zero
 
 
+def test_training_forward_scores_equal_inference_without_copying_the_map_back(inputs) -> None:
+    """With gradients on, the decoder's sigmoid is taken out of place (an in-place op on the view
+    of its last GEMM made autograd copy the full map back in the backward: CopySlices, a quarter
+    of a training step); the scores are the inference path's, bit for bit."""
+    torch.manual_seed(0)
+    model = build_model("lite").eval()  # eval: the same batch-norm statistics on both paths
+    x = inputs(2, seed=3)
+    with torch.inference_mode():
+        scores = model(*x)["segmentation"]
+    out = model(*x)["segmentation"]
+    assert out.requires_grad and type(out.grad_fn).__name__ == "SigmoidBackward0"
+    assert torch.equal(out.detach(), scores)
+
+
 @pytest.mark.parametrize("flag", ["no_cvt", "no_side_sdc", "no_control_branch"])
 def test_ablations_run(flag: str, inputs) -> None:
     torch.manual_seed(0)
