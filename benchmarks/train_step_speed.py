@@ -36,6 +36,7 @@ import torch.nn.functional as F
 from agents.letfuser import build_model
 from agents.letfuser.model import LeTFuser, _up
 from agents.letfuser.config import IMAGE_HEIGHT, IMAGE_WIDTH, N_CLASSES
+from letfuser_bench import losses
 from letfuser_bench.losses import segmentation_loss
 from letfuser_bench.train import batch_to, resolve_device
 
@@ -83,7 +84,8 @@ def step_seconds(model: torch.nn.Module, opt: torch.optim.Optimizer, batch: dict
                  seg: Callable[[torch.Tensor, torch.Tensor], torch.Tensor]) -> float:
     """Wall time [s] of one optimisation step with the given segmentation loss (on a GPU, up to
     the end of its queued kernels)."""
-    sync = torch.cuda.synchronize if batch["rgb"].device.type == "cuda" else (lambda: None)
+    device = batch["rgb"].device
+    sync = (lambda: torch.cuda.synchronize(device)) if device.type == "cuda" else (lambda: None)
     sync()
     t = time.perf_counter()
     out = model(batch["rgb"], batch["depth"], batch["target_point"], batch["speed"], batch["command"])
@@ -125,7 +127,7 @@ def main() -> None:
         "one_hot": (one_hot_segmentation_loss, False),
         "before": (torch_loss, True),
     }
-    if device.type != "cpu":  # the numba kernels read CPU memory
+    if device.type != "cpu" or losses._kernels is None:  # the numba kernels read CPU memory (and need numba)
         del variants["numba"]
 
     def timed(seg: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], in_place: bool) -> float:

@@ -60,7 +60,7 @@ def row_gradients(scores, labels, n_classes, eps, inv_n, common, true_extra, sca
     """∂(BCE mean + 1 − Dice)/∂score × ``scale`` for rows ``r0 ≤ r < r1`` (layout as
     :func:`row_sums`), in float32: ``inv_n / (1 − x) + common`` off the class,
     ``−inv_n / x + common + true_extra`` on it, 0 where the clamp holds the score
-    (|score − 0.5| > 0.5 − eps)."""
+    (|score − 0.5| > 0.5 − eps; NaN where the score is NaN, as on the torch path)."""
     lo = np.float32(eps)
     hi = np.float32(1.0 - eps)
     half = np.float32(0.5)
@@ -80,7 +80,7 @@ def row_gradients(scores, labels, n_classes, eps, inv_n, common, true_extra, sca
         out = grad[r]
         for i in range(row.shape[0]):
             x = row[i]
-            inside = abs(x - half) <= edge
+            inside = not (abs(x - half) > edge)  # as the torch path's mask: a NaN score keeps its NaN
             xc = lo if x < lo else (hi if x > hi else x)
             k = lab[i]
             k = 0 if k < 0 else (top if k > top else k)

@@ -112,10 +112,13 @@ class _SegmentationLoss(torch.autograd.Function):
             prob, labels = ctx.saved_tensors
             common = (2.0 * ctx.inter + ctx.smooth) / ctx.denom**2
             grad = torch.empty_like(prob, memory_format=torch.contiguous_format)
+            # an incoming gradient that carries a graph (GradNorm's ∂(w·L)/∂θ with create_graph) must
+            # stay in it, so that the task weight w gets its gradient: scale by it as a tensor then
+            tracked = grad_out.requires_grad
             _kernels.segmentation_gradient(prob.detach().contiguous().numpy(), labels.contiguous().numpy(), eps,
-                                           1.0 / n, common, -2.0 / ctx.denom, float(grad_out), torch.get_num_threads(),
-                                           grad.numpy())
-            return grad, None, None, None, None
+                                           1.0 / n, common, -2.0 / ctx.denom, 1.0 if tracked else float(grad_out),
+                                           torch.get_num_threads(), grad.numpy())
+            return grad * grad_out if tracked else grad, None, None, None, None
         prob, labels, p_true, inter, denom = ctx.saved_tensors
         lab = labels.clamp(0, prob.shape[1] - 1).unsqueeze(1)
         common = (2.0 * inter + ctx.smooth) / denom**2  # ∂(1 − Dice)/∂p for every score
@@ -126,15 +129,19 @@ class _SegmentationLoss(torch.autograd.Function):
         return grad.mul_(grad_out), None, None, None, None
 
 
-def _numba_applies(prob: torch.Tensor, labels: torch.Tensor, backend: str) -> bool:
+def _check_backend(backend: str) -> None:
     if backend not in SEGMENTATION_BACKENDS:
         raise ValueError(f"segmentation backend must be one of {', '.join(SEGMENTATION_BACKENDS)}, not {backend!r}")
-    fits = (_kernels is not None and prob.device.type == "cpu" and labels.device.type == "cpu"
+
+
+def _numba_applies(prob: torch.Tensor, labels: torch.Tensor, backend: str) -> bool:
+    _check_backend(backend)
+    fits = (_kernels is not None and prob.numel() > 0 and prob.device.type == "cpu" and labels.device.type == "cpu"
             and prob.dtype == torch.float32 and labels.dtype == torch.int64 and prob.dim() == 4
             and tuple(labels.shape) == (prob.shape[0], *prob.shape[2:]))
     if backend == "numba" and not fits:
-        raise ValueError("the numba segmentation loss needs float32 CPU scores (B, C, H, W), int64 CPU labels "
-                         "(B, H, W) and numba installed; use backend 'auto' or 'torch'")
+        raise ValueError("the numba segmentation loss needs non-empty float32 CPU scores (B, C, H, W), int64 CPU "
+                         "labels (B, H, W) and numba installed; use backend 'auto' or 'torch'")
     return fits and backend != "torch"
 
 
@@ -147,6 +154,7 @@ def segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 
     value from autograd operations (for a second-order step such as ``mgn``'s). ``backend``
     (:data:`SEGMENTATION_BACKENDS`) picks how the fast path computes.
     """
+    _check_backend(backend)
     if not twice_differentiable:
         use_numba = _numba_applies(prob, labels, backend)
         return _SegmentationLoss.apply(prob, labels, 1e-6, smooth, use_numba)

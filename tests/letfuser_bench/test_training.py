@@ -210,6 +210,35 @@ def test_numba_segmentation_loss_matches_the_paper_loss_and_the_thread_count_doe
         segmentation_loss(p, labels, backend="fast")
 
 
+def test_numba_segmentation_loss_keeps_a_weighted_gradient_in_the_graph() -> None:
+    """GradNorm differentiates ‖∂(w·L)/∂θ‖ by the task weight w (create_graph): the numba backward
+    must keep w in that graph as the torch one does, or the segmentation weight never moves. NaN
+    scores keep a NaN gradient on both paths, and an empty batch takes the torch path."""
+    from letfuser_bench.losses import segmentation_loss
+
+    torch.manual_seed(2)
+    p = torch.rand(2, 23, 5, 7)
+    labels = torch.randint(0, 23, (2, 5, 7))
+    grads = {}
+    for backend in ("numba", "torch"):
+        w = torch.tensor(1.3, requires_grad=True)
+        x = p.clone().requires_grad_()
+        (g,) = torch.autograd.grad(w * segmentation_loss(x, labels, backend=backend), x, create_graph=True)
+        (dw,) = torch.autograd.grad(g.norm(), w)  # as TaskWeighting.step takes it: with respect to w only
+        grads[backend] = float(dw)
+    assert grads["numba"] != 0.0 and grads["numba"] == pytest.approx(grads["torch"], rel=1e-5)
+    nan = p.clone()
+    nan[0, 1, 2, 3] = float("nan")
+    for backend in ("numba", "torch"):
+        x = nan.clone().requires_grad_()
+        segmentation_loss(x, labels, backend=backend).backward()
+        assert math.isnan(float(x.grad[0, 1, 2, 3])), backend
+    empty = torch.rand(0, 23, 5, 7, requires_grad=True)
+    assert math.isnan(float(segmentation_loss(empty, labels[:0]).detach()))
+    with pytest.raises(ValueError, match="auto, numba, torch"):
+        segmentation_loss(p, labels, twice_differentiable=True, backend="fast")
+
+
 def test_routes_the_expert_did_not_complete_are_left_out(tiny_set: Path, tmp_path: Path) -> None:
     import shutil
 
