@@ -20,6 +20,12 @@ from numba import njit
 __all__ = ["row_sums", "row_gradients", "segmentation_sums", "segmentation_gradient"]
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _clamp(x, lo, hi):  # pragma: no cover - compiled
+    """``x`` held to [lo, hi] (a NaN passes through, as torch's clamp lets it)."""
+    return lo if x < lo else (hi if x > hi else x)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def row_sums(scores, labels, n_classes, eps, out, r0, r1):  # pragma: no cover - compiled
     """For rows ``r0 ≤ r < r1`` of ``scores`` (B·C, N) float32, row r = class ``r % C`` of frame
@@ -30,18 +36,14 @@ def row_sums(scores, labels, n_classes, eps, out, r0, r1):  # pragma: no cover -
     hi = np.float32(1.0 - eps)
     top = n_classes - 1
     for r in range(r0, r1):
-        b = r // n_classes
-        c = r - b * n_classes
-        row = scores[r]
-        lab = labels[b]
+        b, c = divmod(r, n_classes)
+        row, lab = scores[r], labels[b]
         s_log = 0.0
         s_all = 0.0
         s_true = 0.0
         for i in range(row.shape[0]):
-            x = row[i]
-            x = lo if x < lo else (hi if x > hi else x)
-            k = lab[i]
-            k = 0 if k < 0 else (top if k > top else k)
+            x = _clamp(row[i], lo, hi)
+            k = _clamp(lab[i], 0, top)
             xd = np.float64(x)
             if k == c:
                 s_log += math.log(xd)
@@ -73,18 +75,13 @@ def row_gradients(scores, labels, n_classes, eps, inv_n, common, true_extra, sca
     f_scale = np.float32(scale)
     top = n_classes - 1
     for r in range(r0, r1):
-        b = r // n_classes
-        c = r - b * n_classes
-        row = scores[r]
-        lab = labels[b]
-        out = grad[r]
+        b, c = divmod(r, n_classes)
+        row, lab, out = scores[r], labels[b], grad[r]
         for i in range(row.shape[0]):
             x = row[i]
             inside = not (abs(x - half) > edge)  # as the torch path's mask: a NaN score keeps its NaN
-            xc = lo if x < lo else (hi if x > hi else x)
-            k = lab[i]
-            k = 0 if k < 0 else (top if k > top else k)
-            on = k == c
+            xc = _clamp(x, lo, hi)
+            on = _clamp(lab[i], 0, top) == c
             d = xc if on else one - xc
             s = -f_inv if on else f_inv
             v = (s / d + (f_on if on else f_off)) * f_scale

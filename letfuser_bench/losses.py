@@ -48,7 +48,7 @@ SEGMENTATION_BACKENDS: tuple[str, ...] = ("auto", "numba", "torch")
 ``torch`` (the torch ops of the same maths) or ``auto`` (numba for float32 CPU scores, else torch)."""
 
 __all__ = ["TASKS", "INITIAL_WEIGHTS", "LIGHT_LOSSES", "SEGMENTATION_BACKENDS", "segmentation_loss", "task_losses", "red_light_loss", "TaskWeighting",
-           "shared_parameters", "dice_loss", "segmentation_bce", "balanced_segmentation_bce"]
+           "shared_parameters", "dice_loss", "segmentation_bce", "segmentation_bce_total", "balanced_segmentation_bce"]
 
 TASKS: tuple[str, ...] = ("seg", "wp", "steer", "throttle", "brake", "red_light", "stop_sign", "speed")
 INITIAL_WEIGHTS: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0)
@@ -135,7 +135,7 @@ def _check_backend(backend: str) -> None:
 
 
 def _numba_applies(prob: torch.Tensor, labels: torch.Tensor, backend: str) -> bool:
-    _check_backend(backend)
+    """Whether the numba kernels compute the loss of these tensors (``backend`` already checked)."""
     fits = (_kernels is not None and prob.numel() > 0 and prob.device.type == "cpu" and labels.device.type == "cpu"
             and prob.dtype == torch.float32 and labels.dtype == torch.int64 and prob.dim() == 4
             and tuple(labels.shape) == (prob.shape[0], *prob.shape[2:]))
@@ -161,6 +161,16 @@ def segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 
     per_sample, p_true = segmentation_bce(prob, labels)
     dice = 1.0 - (2.0 * p_true.sum() + smooth) / (prob.clamp(1e-6, 1 - 1e-6).sum() + float(labels.numel()) + smooth)
     return per_sample.sum() / prob.numel() + dice
+
+
+def segmentation_bce_total(prob: torch.Tensor, labels: torch.Tensor, eps: float = 1e-6) -> float:
+    """Σ over every score of the BCE against the one-hot labels (scores clamped to [eps, 1 − eps]):
+    one numba pass for float32 CPU scores, :func:`segmentation_bce` otherwise (validation's BCE_SEG)."""
+    if _numba_applies(prob, labels, "auto"):
+        log_sum = _kernels.segmentation_sums(prob.detach().contiguous().numpy(), labels.contiguous().numpy(), eps,
+                                             torch.get_num_threads())[0]
+        return -log_sum
+    return float(segmentation_bce(prob, labels, eps)[0].sum())
 
 
 def _class_counts(labels: torch.Tensor, n_classes: int) -> tuple[torch.Tensor, torch.Tensor]:

@@ -58,15 +58,15 @@ class TrainConfig:
 def task_metrics(out: dict, batch: dict) -> dict[str, float]:
     """Sums over a batch of the paper's Table 3 metrics (divide by the count): Acc_TL, MAE_SP,
     BCE_SEG, MAE_WP, MAE_ST, MAE_TH, MAE_BR."""
-    from letfuser_bench.losses import segmentation_bce
+    from letfuser_bench.losses import segmentation_bce_total
 
     n = batch["speed"].shape[0]
     seg = out["segmentation"]
-    bce = segmentation_bce(seg, batch["semantics"])[0] / seg[0].numel()
+    bce_sum = segmentation_bce_total(seg, batch["semantics"]) / seg[0].numel()  # Σ over frames of each one's mean
     return {
         "Acc_TL": float(((out["red_light"] > 0.5).float() == (batch["red_light"] > 0.5).float()).sum()),
         "MAE_SP": float((out["speed"] - batch["speed_label"]).abs().sum()),
-        "BCE_SEG": float(bce.sum()),
+        "BCE_SEG": bce_sum,
         "MAE_WP": float((out["waypoints"] - batch["waypoints"]).abs().mean(dim=(1, 2)).sum()),
         "MAE_ST": float((out["steer"] - batch["steer"]).abs().sum()),
         "MAE_TH": float((out["throttle"] - batch["throttle"]).abs().sum()),
@@ -564,7 +564,7 @@ def train(config: str, data: str, out: str, epochs: int, weighting: str = "mgn",
                 sums[t] += float(losses[t].detach())
             bar.set_postfix_str(f"loss {float(total.detach()):.3f}")
         train_losses = {t: v / max(n_batches, 1) for t, v in sums.items()}
-        val_losses, metrics = evaluate(model, val_loader, light_loss, lamp_weight, seg_balance, dev)
+        val_losses, metrics = evaluate(model, val_loader, light_loss, lamp_weight, seg_balance)
         val_total = sum(val_losses.values())
         sched.step(val_total)
         improved = val_total < best - 1e-9
@@ -624,21 +624,20 @@ def _to_cpu(obj: Any) -> Any:
 
 
 def evaluate(model, loader, light_loss: str = "l1", lamp_weight: float = 0.0,
-             seg_balance: float = 0.0, device: Any = None) -> tuple[dict[str, float], dict[str, float]]:
+             seg_balance: float = 0.0) -> tuple[dict[str, float], dict[str, float]]:
     """Mean task losses (the red light's by ``light_loss``, the lamp loss's by ``lamp_weight``,
     the segmentation's with ``seg_balance`` times the class-balanced BCE)
     and the Table 3 metrics on a loader, plus the segmentation's IoU over the whole loader
     (:func:`segmentation_iou`: ``mIoU_SEG``, ``IoU_vehicle`` …; BCE_SEG alone hides a decoder
     that never predicts the small classes); with ``lamp_weight`` > 0 also the lit-lamp Dice
-    per colour (``Dice_lamp_red`` …). ``device`` (default: the model's) is where the batches go."""
+    per colour (``Dice_lamp_red`` …). The batches go to the model's device."""
     import torch
 
     from letfuser_bench.lamps import LAMP_CLASSES
     from letfuser_bench.losses import TASKS, task_losses
 
     model.eval()
-    if device is None:
-        device = next(model.parameters()).device
+    device = next(model.parameters()).device
     sums = {t: 0.0 for t in TASKS}
     lamp_sums = np.zeros((2, len(LAMP_CLASSES)))  # Σ p·t, Σ p + Σ t per colour
     confusion = np.zeros((23, 23), np.int64)

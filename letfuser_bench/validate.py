@@ -60,7 +60,7 @@ def validate(weights: str, data: str, val_frames: int = 0, light_loss: str = "l1
         val_set = Subset(val_set, np.linspace(0, len(val_set) - 1, val_frames).round().astype(int).tolist())
     loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, pin_memory=dev.type == "cuda")
     batches = tqdm(loader, desc="validate", disable=quiet, file=sys.stderr, dynamic_ncols=True, unit="batch")
-    losses, metrics = evaluate(model, batches, light_loss, lamp_weight, seg_balance, dev)
+    losses, metrics = evaluate(model, batches, light_loss, lamp_weight, seg_balance)
     return {"weights": str(weights), "val_frames": len(val_set), "lamp_classes": lamp_classes,
             "seg_balance": seg_balance, "val": losses,
             "val_total": sum(losses.values()), "metrics": _json_numbers(metrics)}

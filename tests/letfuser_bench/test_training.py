@@ -204,6 +204,11 @@ def test_numba_segmentation_loss_matches_the_paper_loss_and_the_thread_count_doe
         v, g = run("numba", threads)
         assert v == value and torch.equal(g, grad), threads
     assert float(segmentation_loss(p, labels).detach()) == value  # auto picks numba for float32 CPU scores
+    from letfuser_bench.losses import segmentation_bce, segmentation_bce_total
+
+    bce = float(segmentation_bce(p.double().clamp(lo, hi), labels)[0].sum())  # validation's BCE_SEG sum
+    assert segmentation_bce_total(p, labels) == pytest.approx(bce, rel=1e-9)
+    assert segmentation_bce_total(p.double(), labels) == pytest.approx(float(segmentation_bce(p.double(), labels)[0].sum()))
     with pytest.raises(ValueError, match="float32 CPU scores"):
         segmentation_loss(p.double(), labels, backend="numba")
     with pytest.raises(ValueError, match="auto, numba, torch"):
