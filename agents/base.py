@@ -16,8 +16,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from enum import Enum, IntEnum
+from enum import Enum
 from typing import Any
+
+from letfuser_bench.envs.world.commands import RoadOption  # the one home of the commands (a shared type)
 
 
 class AgentInputError(ValueError):
@@ -25,18 +27,6 @@ class AgentInputError(ValueError):
 
     The harness refuses such a run up front (one message, exit status 2) instead of
     recording every route as "Agent couldn't be set up"."""
-
-
-class RoadOption(IntEnum):
-    """Navigation commands (CARLA ``agents.navigation.local_planner.RoadOption``)."""
-
-    VOID = -1
-    LEFT = 1
-    RIGHT = 2
-    STRAIGHT = 3
-    LANEFOLLOW = 4
-    CHANGELANELEFT = 5
-    CHANGELANERIGHT = 6
 
 
 class Track(Enum):

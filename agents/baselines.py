@@ -10,7 +10,8 @@ Frames (CARLA): world x east, y south, z up [m]; yaw [rad] positive from +x
 towards +y. The IMU compass is ``yaw + π/2`` wrapped to [0, 2π), 0 = north
 (−y). GNSS ``(lat, lon)`` [deg] maps to the world with the exact inverse of
 CARLA's Mercator projection with the geo reference at (0, 0), R = 6378137 m:
-``x = lon·π·R/180``, ``y = −R·ln(tan((90 + lat)·π/360))``.
+``x = lon·π·R/180``, ``y = −R·ln(tan((90 + lat)·π/360))``
+(:func:`letfuser_bench.envs.sensors.kinematics.location_from_gnss`, the one home of the projection).
 """
 from __future__ import annotations
 
@@ -19,7 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from agents.base import AutonomousAgent, RoadOption, VehicleControl
+from letfuser_bench.agents.base import AutonomousAgent, RoadOption, VehicleControl
+from letfuser_bench.envs.sensors.kinematics import EARTH_RADIUS_M, location_from_gnss
 
 __all__ = [
     "EARTH_RADIUS_M",
@@ -30,15 +32,10 @@ __all__ = [
     "BlindAgent",
 ]
 
-EARTH_RADIUS_M = 6378137.0
-"""Equatorial radius [m] of CARLA's geo projection."""
-
-
 def gps_to_world(lat: float, lon: float) -> tuple[float, float]:
     """World ``(x, y)`` [m] of a GNSS fix ``(lat, lon)`` [deg]: the exact
     inverse of CARLA's Mercator projection with reference (0, 0)."""
-    x = math.radians(lon) * EARTH_RADIUS_M
-    y = -EARTH_RADIUS_M * math.log(math.tan((90.0 + lat) * math.pi / 360.0))
+    x, y, _ = location_from_gnss(lat, lon)
     return x, y
 
 

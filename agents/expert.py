@@ -11,14 +11,15 @@ tick; it asks for no cameras.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from agents.base import AutonomousAgent, VehicleControl
-from agents.pid import PIDController
+from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
+from letfuser_bench.agents.pid import PIDController
 
-__all__ = ["ExpertAgent", "get_entry_point", "ExpertConfig"]
+__all__ = ["ExpertAgent", "ExpertDecision", "get_entry_point", "ExpertConfig"]
 
 
 def get_entry_point() -> str:
@@ -45,6 +46,31 @@ class ExpertConfig:
     safety_width = 0.6  #: and widened [m]
 
 
+@dataclass(frozen=True)
+class ExpertDecision:
+    """What the expert decided at its last ``run_step`` (read by the data recorder).
+
+    Attributes:
+        target_speed: the speed it aimed for [m/s] (0 when a hazard stops it).
+        light_hazard: a red or yellow light ahead stops it.
+        stop_sign_hazard: a stop sign caps its speed.
+        vehicle_hazard: a vehicle in its forecast path stops it.
+        walker_hazard: a pedestrian or cyclist in its forecast path stops it.
+        junction: the next route points lie in a junction.
+        aim: the route point it steers for, world frame [m] (x, y).
+        angle: its steering-angle input, the aim point's bearing / 90° (normalised).
+    """
+
+    target_speed: float
+    light_hazard: bool
+    stop_sign_hazard: bool
+    vehicle_hazard: bool
+    walker_hazard: bool
+    junction: bool
+    aim: tuple[float, float]
+    angle: float
+
+
 class ExpertAgent(AutonomousAgent):
     """Route-following autopilot with privileged hazard prediction."""
 
@@ -56,8 +82,17 @@ class ExpertAgent(AutonomousAgent):
         self._route: Any = None
         self._index = 0
         self._stopped_at: set[int] = set()
-        #: last decision, for data recording: target speed [m/s] and hazards
-        self.last_info: dict[str, Any] = {}
+        self._decision: ExpertDecision | None = None
+
+    @property
+    def decision(self) -> ExpertDecision | None:
+        """The last ``run_step``'s decision (None before the first)."""
+        return self._decision
+
+    @property
+    def route_index(self) -> int:
+        """Index of the dense-route point the ego has reached (advances in ``run_step``)."""
+        return self._index
 
     def sensors(self) -> list[dict[str, Any]]:
         return [{"type": "sensor.speedometer", "id": "speed", "reading_frequency": 20}]
@@ -99,9 +134,8 @@ class ExpertAgent(AutonomousAgent):
         elif speed > target + 0.5:  # well above the target (e.g. the stop-sign approach cap): brake gently
             brake, throttle = True, 0.0
             brake_amount = float(np.clip(0.4 * (speed - target), 0.0, 1.0))
-        self.last_info = {"target_speed": target, "light_hazard": light, "stop_sign_hazard": stop,
-                          "vehicle_hazard": vehicle, "walker_hazard": walker, "junction": in_junction,
-                          "aim": aim.copy(), "angle": angle}
+        self._decision = ExpertDecision(float(target), bool(light), bool(stop), bool(vehicle), bool(walker),
+                                        in_junction, (float(aim[0]), float(aim[1])), float(angle))
         return VehicleControl(steer=steer, throttle=throttle, brake=brake_amount if brake else 0.0)
 
     # ------------------------------------------------------------------ helpers
@@ -143,13 +177,14 @@ class ExpertAgent(AutonomousAgent):
         return out
 
     def _light_hazard(self, pos: np.ndarray) -> bool:
-        from envs.world.signals import LightState
+        from letfuser_bench.envs.world.signals import LightState
 
         lights = self._world.traffic.lights
         half = 0.5 * self._world.ego_params.length
         for lane, d in self._upcoming_stop_lines(("signal",), self.cfg.light_distance):
             d_front = d - half
-            if 1.0 < d_front <= self.cfg.light_distance and lights.lane_state[lane] in (LightState.RED, LightState.YELLOW):
+            if (1.0 < d_front <= self.cfg.light_distance
+                    and lights.lane_state[lane] in (LightState.RED, LightState.YELLOW)):
                 return True
         return False
 
@@ -203,8 +238,8 @@ class ExpertAgent(AutonomousAgent):
 
     def _actor_hazards(self, in_junction: bool, forecast_speed: float, look_behind: bool = False) -> tuple[bool, bool]:
         """Forecast the ego along the route and every actor within range; any box overlap is a hazard."""
-        from envs.actors.collision import boxes_overlap
-        from envs.world.geometry import box_corners_2d
+        from letfuser_bench.envs.actors.collision import boxes_overlap
+        from letfuser_bench.envs.world.geometry import box_corners_2d
 
         w, r, cfg = self._world, self._route, self.cfg
         ego = w.ego.state
@@ -247,7 +282,8 @@ class ExpertAgent(AutonomousAgent):
             near = (np.hypot(rel[:, 0], rel[:, 1]) < cfg.hazard_range) & (rel @ fwd > -1.0)
             for i in pidx[near]:
                 pos_t = np.array([ped.x[i], ped.y[i]]) + np.outer(times, [ped.vx[i], ped.vy[i]])
-                c = box_corners_2d(pos_t, np.full(times.size, 0.8), np.full(times.size, 0.8), np.full(times.size, ped.yaw[i]))
+                c = box_corners_2d(pos_t, np.full(times.size, 0.8), np.full(times.size, 0.8),
+                                   np.full(times.size, ped.yaw[i]))
                 if boxes_overlap(e_corners, c).any():
                     hazards[1] = True
                     break

@@ -40,8 +40,8 @@ if str(ROOT) not in sys.path:
 import torch  # noqa: E402
 import torch.nn.functional as F  # noqa: E402
 
-from agents.letfuser import build_model  # noqa: E402
-from agents.letfuser.runtime import tune_cpu_allocator  # noqa: E402
+from letfuser_bench.agents.letfuser import build_model  # noqa: E402
+from letfuser_bench.agents.letfuser.runtime import tune_cpu_allocator  # noqa: E402
 
 LITE_FORWARD_TARGET_MS = 20.0
 AGENT_OVERHEAD_TARGET_MS = 2.0
@@ -49,8 +49,8 @@ AGENT_OVERHEAD_TARGET_MS = 2.0
 
 def _inputs(batch: int, seed: int = 0) -> tuple[torch.Tensor, ...]:
     """Model inputs from the synthetic scene (noisy ground under sky, ground-plane depth)."""
-    from agents.letfuser.sensors import depth_strip, rgb_strip
-    from agents.letfuser.synthetic import synthetic_input_data
+    from letfuser_bench.agents.letfuser.sensors import depth_strip, rgb_strip
+    from letfuser_bench.agents.letfuser.synthetic import synthetic_input_data
 
     g = torch.Generator().manual_seed(seed)
     frames = [synthetic_input_data(seed=seed + i) for i in range(batch)]
@@ -170,9 +170,9 @@ class _TimedModel(torch.nn.Module):
 def agent_latency(name: str, runs: int, warmup: int, tmp: Path, options: dict[str, Any] | None = None,
                   label: str | None = None) -> dict[str, Any]:
     """Full ``run_step`` latency on synthetic data and its overhead beyond the forward."""
-    from agents.base import RoadOption
-    from agents.letfuser import LeTFuserAgent
-    from agents.letfuser.synthetic import synthetic_input_data, world_to_gnss
+    from letfuser_bench.agents.base import RoadOption
+    from letfuser_bench.agents.letfuser import LeTFuserAgent
+    from letfuser_bench.agents.letfuser.synthetic import synthetic_input_data, world_to_gnss
 
     cfg_path = tmp / f"agent_{label or name}.json"
     cfg_path.write_text(json.dumps({"model": name, "model_options": options or {}, "weights": None,
@@ -253,7 +253,8 @@ def main(argv: list[str] | None = None) -> int:
                 if "error" in tr:
                     print(f"[{label}] training step failed: {tr['error']}", flush=True)
                 else:
-                    print(f"[{label}] train step b{tr['batch']}: {tr['step_s']:.2f} s (first {tr['first_step_s']:.2f} s), "
+                    print(f"[{label}] train step b{tr['batch']}: {tr['step_s']:.2f} s "
+                          f"(first {tr['first_step_s']:.2f} s), "
                           f"peak RSS growth {tr['peak_rss_growth_mb']:.0f} MB", flush=True)
             if not args.skip_agent:
                 r["agent"] = ag = agent_latency(name, args.runs, args.warmup, Path(tmp), options, label)

@@ -25,16 +25,16 @@ import argparse
 import os
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np  # noqa: E402
 
-from envs.sensors import (  # noqa: E402
+from letfuser_bench.envs.sensors import (  # noqa: E402
     LETFUSER_RIG,
     LETFUSER_RIG_WITH_SEMANTICS,
     CameraRenderer,
@@ -44,10 +44,11 @@ from envs.sensors import (  # noqa: E402
     random_lighting,
     strips_from_input_data,
 )
-from envs.sensors.transforms import Mount  # noqa: E402
-from envs.world.geometry import BoxSet, Mesh  # noqa: E402
+from letfuser_bench.envs.sensors.letfuser_rig import DEFAULT_RIG  # noqa: E402
+from letfuser_bench.envs.sensors.transforms import Mount  # noqa: E402
+from letfuser_bench.envs.world.geometry import BoxSet, Mesh  # noqa: E402
 
-RIG_MOUNTS = [Mount(1.3, 0.0, 2.3, 0.0, 0.0, yaw) for yaw in (-60.0, 0.0, 60.0)]
+RIG_MOUNTS = [Mount(DEFAULT_RIG.x, DEFAULT_RIG.y, DEFAULT_RIG.z, 0.0, 0.0, yaw) for _, yaw in DEFAULT_RIG.sides()]
 
 
 @dataclass
@@ -68,8 +69,8 @@ class BenchScene:
 
 
 def synthetic_scene(frames: int, seed: int) -> BenchScene:
-    """The busy synthetic town of :mod:`envs.sensors.testing_scene`, traffic moving at 5–10 m/s."""
-    from envs.sensors.testing_scene import make_test_town
+    """The busy synthetic town of :mod:`letfuser_bench.envs.sensors.testing_scene`, traffic moving at 5–10 m/s."""
+    from letfuser_bench.envs.sensors.testing_scene import make_test_town
 
     town = make_test_town(seed)
     step = 0.5  # m per frame: 10 m/s at 20 Hz
@@ -89,9 +90,9 @@ def synthetic_scene(frames: int, seed: int) -> BenchScene:
 def load_town_scene(name: str, frames: int, seed: int) -> BenchScene:
     """A real town with 1WN traffic: the expert drives the first ``frames`` ticks of a route
     that crosses a busy signalised junction; egos and dynamic boxes of each tick are recorded."""
-    from agents.expert import ExpertAgent
-    from envs.driving_env import DrivingEnv
-    from envs.world.routing import plan_route
+    from letfuser_bench.agents.expert import ExpertAgent
+    from letfuser_bench.envs.driving_env import DrivingEnv
+    from letfuser_bench.envs.world.routing import plan_route
 
     env = DrivingEnv(town=name, scenario="1WN", sensors=[{"type": "sensor.speedometer", "id": "speed"}],
                      observation="sensors", route=_busy_route(name, plan_route))
@@ -108,7 +109,7 @@ def load_town_scene(name: str, frames: int, seed: int) -> BenchScene:
 
 
 def _busy_route(name: str, plan_route) -> np.ndarray:
-    from envs.world.town import make_town
+    from letfuser_bench.envs.world.town import make_town
 
     town = make_town(name)
     j = next((j for j in town.graph.junctions if j.name == "J2_2"), town.graph.junctions[0])
@@ -119,9 +120,12 @@ def full_env_rates(town: str, steps: int, seed: int) -> tuple[float, float]:
     """(our env steps/s with the LeTFuser rig and 1WN traffic, stock intersection-v1 steps/s)."""
     import gymnasium as gym
     import highway_env  # noqa: F401
-    from envs.driving_env import DrivingEnv
 
-    env = DrivingEnv(town=town, scenario="1WN", route=_busy_route(town, __import__("envs.world.routing", fromlist=["plan_route"]).plan_route))
+    from letfuser_bench.envs.driving_env import DrivingEnv
+
+    env = DrivingEnv(town=town, scenario="1WN",
+                     route=_busy_route(town, __import__("letfuser_bench.envs.world.routing",
+                                                        fromlist=["plan_route"]).plan_route))
     env.reset(seed=seed)
     a = np.array([0.0, 0.3, 0.0], np.float32)
     for _ in range(5):
@@ -208,7 +212,7 @@ def main(argv: list[str] | None = None) -> int:
 
     for label, specs in (("LETFUSER_RIG", LETFUSER_RIG), ("LETFUSER_RIG_WITH_SEMANTICS", LETFUSER_RIG_WITH_SEMANTICS)):
         suite = SensorSuite(specs, scene, view_range=args.view_range)
-        wall, cpu = _best_rate(lambda k: suite.read(egos[k], box_cache[k], k, lighting), n, args.repeat)
+        wall, cpu = _best_rate(lambda k, suite=suite: suite.read(egos[k], box_cache[k], k, lighting), n, args.repeat)
         print(_line(f"suite reads, {label} ({len(specs)} sensors, {suite.n_render_passes} passes, CARLA BGRA)",
                     wall, cpu))
 

@@ -22,9 +22,9 @@ os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 
 import numpy as np
 
-from envs.actors.ego import EgoState
-from envs.actors.traffic import TrafficDensity
-from envs.simulation import World
+from letfuser_bench.envs.actors.ego import EgoState
+from letfuser_bench.envs.actors.traffic import TrafficDensity
+from letfuser_bench.envs.simulation import World
 
 
 def ours(seconds: float, density: TrafficDensity, seed: int = 0) -> tuple[float, float, float]:

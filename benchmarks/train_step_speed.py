@@ -5,7 +5,7 @@ synthetic frames (the model's input shapes, random semantic labels). Four
 segmentation-loss implementations of the same value are timed in interleaved
 rounds, so machine noise hits them alike:
 
-* ``numba``: :class:`letfuser_bench.losses._SegmentationLoss` with its numba kernels (what
+* ``numba``: :class:`letfuser_bench.training.losses._SegmentationLoss` with its numba kernels (what
   ``train`` uses on a CPU);
 * ``torch``: the same class on torch ops (what ``train`` used before, and uses on a GPU);
 * ``autograd``: the twice-differentiable path of the same maths (``mgn``'s last batch);
@@ -33,12 +33,12 @@ import types
 import torch
 import torch.nn.functional as F
 
-from agents.letfuser import build_model
-from agents.letfuser.model import LeTFuser, _up
-from agents.letfuser.config import IMAGE_HEIGHT, IMAGE_WIDTH, N_CLASSES
 from letfuser_bench import losses
-from letfuser_bench.losses import segmentation_loss
-from letfuser_bench.train import batch_to, resolve_device
+from letfuser_bench.agents.letfuser import build_model
+from letfuser_bench.agents.letfuser.config import IMAGE_HEIGHT, IMAGE_WIDTH, N_CLASSES
+from letfuser_bench.agents.letfuser.model import LeTFuser, _up
+from letfuser_bench.training.losses import segmentation_loss
+from letfuser_bench.training.trainer import batch_to, resolve_device
 
 
 def one_hot_segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 1e-7) -> torch.Tensor:

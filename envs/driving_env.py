@@ -1,8 +1,43 @@
 """The Gymnasium environment: a town, traffic, a route, the ego, sensors.
 
-``DrivingEnv`` is registered as ``LeTFuserBench/Driving-v0`` on ``import envs``.
+``DrivingEnv`` is registered as ``LeTFuserBench/Driving-v0`` on ``import letfuser_bench.envs``.
+Gymnasium 1.x has no plugin hook that runs at interpreter start, so either import the
+package or name the registering module in the id, which ``gym.make`` imports itself::
+
+    gym.make("letfuser_bench.envs:LeTFuserBench/Driving-v0", config={...})
+    import letfuser_bench.envs; gym.make("LeTFuserBench/Driving-v0", config={...})
+
 The evaluation harness drives this same environment with the agent's sensor
 list; a Gymnasium user drives it with the default LeTFuser observation.
+
+Configuration (highway-env's way): ``DrivingEnv(config={...})`` merges the dict
+into :meth:`DrivingEnv.default_config` (a classmethod that subclasses compose
+through ``super().default_config()``); ``env.unwrapped.config`` is the merged
+dict. The keyword arguments ``town``, ``scenario``, ``route``, ``sensors``,
+``density``, ``lighting``, ``observation`` and ``episode`` fill the config keys
+of the same name (give each in one place: a key both as a keyword and in
+``config`` is refused). An unknown key is refused with the valid ones named.
+The keys, their defaults and units:
+
+* ``town`` ``"town05"``; ``scenario`` ``"1WN"`` | ``"1WA"``;
+* ``route`` None (a seeded random route every reset), a :class:`RouteSpec`, a
+  :class:`DenseRoute` or (K, 2) keypoints [m];
+* ``route_length`` None (the random-route range of
+  :func:`~letfuser_bench.envs.world.routing.random_route`) or ``(min, max)`` [m]
+  of the random route (drawn uniformly in the range; the walk takes its first lane
+  whole from the start point, so a route on a long street can be longer than max);
+* ``sensors`` None | leaderboard sensor dicts; ``density`` None (normal traffic) |
+  a preset name | :class:`TrafficDensity`; ``lighting`` None (fixed) | ``"random"`` | ``Lighting``;
+* ``observation`` None (``"sensors"`` with a sensor list, else ``"letfuser"``) |
+  ``"letfuser"`` | ``"sensors"`` | ``"state"`` | a highway-env observation dict;
+* ``action`` ``{"type": "ContinuousAction", "normalised": False}`` (see Action);
+* ``decision_repeat`` 1: physics ticks (1/20 s each) per env step, the action held,
+  the reward summed; the step ends early at the tick the episode ends;
+* ``episode`` ``LB1_EPISODE``: the :class:`EpisodeThresholds` that end an episode
+  (e.g. ``dataclasses.replace(LB1_EPISODE, blocked_time_s=20.0)``);
+* ``progress_reward`` 0.1 [per metre of route progress], ``collision_reward`` −10
+  [per new collision], ``red_light_reward`` −5 [per red light run],
+  ``off_route_reward`` −20 [once, when the episode ends off the route].
 
 Observation (default, ``observation="letfuser"``), a ``spaces.Dict``:
 
@@ -15,49 +50,82 @@ Observation (default, ``observation="letfuser"``), a ``spaces.Dict``:
   the ego frame of the LeTFuser/TransFuser code (x to the right, y = −forward) [m];
 * ``command`` Discrete(6): RoadOption of the route ahead, ``value − 1`` (VOID → LANEFOLLOW).
 
+With ``observation="state"`` the observation is one float32 vector (9,) for
+small policies: ``[speed [m/s], target_point x, y [m] (as above), command
+one-hot (6)]``; with ``action={"type": "ContinuousAction", "normalised": True}``
+this config passes stable-baselines3's ``check_env`` without a warning.
+
 With ``observation="sensors"`` the observation holds one array per sensor id
 of the given sensor list (cameras H×W×4 BGRA, gnss (3,), imu (7,), speedometer
 (1,)), and ``info["input_data"]`` the leaderboard ``{id: (frame, data)}`` dict.
 
-Action: ``Box([-1, 0, 0], [1, 1, 1])`` = ``[steer, throttle, brake]``.
+With ``observation={"type": "Kinematics" | "OccupancyGrid" | "TimeToCollision" |
+"LidarObservation", ...}`` the observation is highway-env's own type of that name,
+fed by a highway-env ``Road`` that mirrors the ego and NPC vehicles every tick
+(see :mod:`letfuser_bench.envs.highway_observations` for the frames); the other
+keys go to the type, and the observation space is the one it reports.
 
-Reward (per tick): ``0.1 × route progress [m]`` minus ``10`` per new
-collision (the same actor counts once per 5 s), ``5`` per red light run, and
-``20`` when the episode ends off the route. ``terminated``: route completed or
+Action: by default ``Box([-1, 0, 0], [1, 1, 1])`` = ``[steer, throttle, brake]``.
+With ``"normalised": True`` it is ``Box(-1, 1, (2,))`` = ``[steer, pedal]``:
+``pedal ≥ 0`` is throttle, ``pedal < 0`` brake ``−pedal`` (the symmetric box
+stable-baselines3 recommends).
+
+Reward (per tick, summed over the ticks of a step): ``progress_reward × route
+progress [m]`` plus ``collision_reward`` per new collision (the same actor counts
+once per 5 s), ``red_light_reward`` per red light run, and ``off_route_reward``
+when the episode ends off the route. ``terminated``: route completed or
 left (30 m from the route); ``truncated``: route timeout (0.8 s per metre + 5 s)
-or blocked 180 s.
+or blocked 180 s (the thresholds of ``episode``, default ``envs.episode.LB1_EPISODE``).
 
 ``info`` carries the privileged state an expert or a data recorder needs: ego
 pose and speed, route completion, light state ahead and distance to it, the
-semantic strip (default observation), collisions this tick, hazards.
+semantic strip (default observation), collisions of the step, hazards.
 """
 from __future__ import annotations
 
 import math
+from numbers import Real
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs.actors.ego import EgoState
-from envs.actors.traffic import TrafficDensity
-from envs.scenarios.base import ScenarioEvent, check_scenario
-from envs.sensors import (
-    LETFUSER_RIG_WITH_SEMANTICS_DICTS, EgoKinematics, Lighting, PreparedScene, SensorSuite, compass_from_yaw,
-    gnss_from_location, random_lighting,
+from letfuser_bench.envs import ENV_ID
+from letfuser_bench.envs.actors.ego import EgoParams, EgoState
+from letfuser_bench.envs.actors.traffic import TrafficDensity
+from letfuser_bench.envs.episode import LB1_EPISODE, EpisodeThresholds
+from letfuser_bench.envs.highway_observations import HIGHWAY_OBSERVATION_TYPES, HighwayObservation
+from letfuser_bench.envs.scenarios.base import ScenarioEvent, check_scenario
+from letfuser_bench.envs.sensors import (
+    DEPTH_FAR_M,
+    LETFUSER_RIG_WITH_SEMANTICS_DICTS,
+    EgoKinematics,
+    Lighting,
+    PreparedScene,
+    SensorSuite,
+    compass_from_yaw,
+    gnss_from_location,
+    random_lighting,
 )
-from envs.sensors.letfuser_rig import build_strip
-from envs.sensors.specs import CameraSpec, GnssSpec, ImuSpec, LidarSpec, SpeedometerSpec
-from envs.simulation import DT, World, validate_seed
-from envs.world.routing import LANEFOLLOW, DenseRoute, downsample_indices, plan_route, random_route
-from envs.world.semantics import colorize
-from envs.world.signals import LightState
-from envs.world.town import Town, make_town
+from letfuser_bench.envs.sensors.letfuser_rig import CAMERA_POSITIONS, DEFAULT_RIG, build_strip
+from letfuser_bench.envs.sensors.specs import CameraSpec, GnssSpec, ImuSpec, LidarSpec, SpeedometerSpec
+from letfuser_bench.envs.simulation import DT, World, validate_seed
+from letfuser_bench.envs.world.commands import N_COMMANDS, RoadOption, command_index
+from letfuser_bench.envs.world.routing import DenseRoute, downsample_indices, plan_route, random_route
+from letfuser_bench.envs.world.semantics import colorize
+from letfuser_bench.envs.world.signals import LightState
+from letfuser_bench.envs.world.town import Town, make_town
 
-__all__ = ["DrivingEnv", "ENV_ID", "RouteSpec"]
+__all__ = ["DrivingEnv", "ENV_ID", "RouteSpec", "STATE_FEATURES"]
 
-ENV_ID = "LeTFuserBench/Driving-v0"
+SPEED_BOUND_MPS = 100.0  #: upper bound of the speed observations [m/s]
+TARGET_POINT_BOUND_M = 1e4  #: bound of the target point observations, each axis [m]
+#: the entries of the ``observation="state"`` vector, in order (speed [m/s], target point [m], command one-hot)
+STATE_FEATURES: tuple[str, ...] = ("speed", "target_x", "target_y") + tuple(f"command_{i}" for i in range(N_COMMANDS))
+_ACTION_TYPES = ("ContinuousAction",)
+_OBSERVATION_MODES = ("letfuser", "sensors", "state")
+_REWARD_KEYS = ("progress_reward", "collision_reward", "red_light_reward", "off_route_reward")
 _SCENES: dict[str, PreparedScene] = {}
 
 
@@ -88,6 +156,32 @@ def _density(value: TrafficDensity | str | None) -> TrafficDensity:
     raise TypeError(f"density must be a TrafficDensity or a preset name, got {type(value).__name__}")
 
 
+def _action_config(default: dict[str, Any], given: Any) -> dict[str, Any]:
+    """The ``action`` config: ``given`` merged into ``default``; the type and keys checked."""
+    if not isinstance(given, dict):
+        raise TypeError(f"config action must be a dict like {default!r}, got {type(given).__name__}")
+    merged = {**default, **given}
+    unknown = sorted(set(merged) - set(default))
+    if unknown:
+        raise ValueError(f"unknown action config key(s) {', '.join(map(repr, unknown))}; "
+                         f"valid keys: {', '.join(default)}")
+    if merged["type"] not in _ACTION_TYPES:
+        raise ValueError(f"action type must be one of {', '.join(_ACTION_TYPES)}, got {merged['type']!r}")
+    if not isinstance(merged["normalised"], (bool, np.bool_)):
+        raise TypeError(f"action normalised must be True or False, got {merged['normalised']!r}")
+    return merged
+
+
+def _episode(value: EpisodeThresholds | None) -> EpisodeThresholds:
+    """The ``episode`` config: the thresholds as given, or None (``LB1_EPISODE``)."""
+    if value is None:
+        return LB1_EPISODE
+    if not isinstance(value, EpisodeThresholds):
+        raise TypeError(f"episode must be an EpisodeThresholds (e.g. dataclasses.replace(LB1_EPISODE, "
+                        f"blocked_time_s=20.0)), got {type(value).__name__}")
+    return value
+
+
 class DrivingEnv(gym.Env):
     """Closed-loop driving in a LeTFuser-bench town.
 
@@ -100,55 +194,129 @@ class DrivingEnv(gym.Env):
         density: background traffic (:class:`TrafficDensity` or 'none'/'light'/'normal'/'busy').
         render_mode: None or ``"rgb_array"`` (composite frame).
         lighting: None (fixed), ``"random"`` (drawn per reset from the seed), or a ``Lighting``.
-        observation: ``"letfuser"`` or ``"sensors"``.
+        observation: ``"letfuser"``, ``"sensors"``, ``"state"``, or a highway-env observation config
+            ``{"type": "Kinematics" | "OccupancyGrid" | "TimeToCollision" | "LidarObservation", ...}``.
+        episode: when an episode ends and how collisions are deduplicated
+            (:class:`~letfuser_bench.envs.episode.EpisodeThresholds`); None = the leaderboard 1.0
+            values (``LB1_EPISODE``). The harness passes its rule set's ``episode_thresholds()``.
+        config: the config dict merged into :meth:`default_config` (see the module docstring for
+            every key); the keyword arguments above fill the keys of their name (None = not given).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
 
+    @classmethod
+    def default_config(cls) -> dict[str, Any]:
+        """The default configuration; a subclass composes its own as highway-env does::
+
+            @classmethod
+            def default_config(cls):
+                config = super().default_config()
+                config.update({"route_length": (40.0, 80.0)})
+                return config
+
+        Units: ``route_length`` [m]; rewards per metre of progress (``progress_reward``) or per
+        event (the others); ``decision_repeat`` in physics ticks of 1/20 s.
+        """
+        return {
+            "town": "town05",
+            "scenario": "1WN",
+            "route": None,
+            "route_length": None,
+            "sensors": None,
+            "density": None,
+            "lighting": None,
+            "observation": None,
+            "action": {"type": "ContinuousAction", "normalised": False},
+            "decision_repeat": 1,
+            "episode": LB1_EPISODE,
+            "progress_reward": 0.1,
+            "collision_reward": -10.0,
+            "red_light_reward": -5.0,
+            "off_route_reward": -20.0,
+        }
+
     def __init__(
         self,
-        town: str = "town05",
-        scenario: str = "1WN",
+        town: str | None = None,
+        scenario: str | None = None,
         route: RouteSpec | DenseRoute | np.ndarray | None = None,
         sensors: list[dict[str, Any]] | None = None,
         density: TrafficDensity | str | None = None,
         render_mode: str | None = None,
         lighting: Lighting | str | None = None,
-        observation: str | None = None,
+        observation: str | dict[str, Any] | None = None,
+        episode: EpisodeThresholds | None = None,
+        *,
+        config: dict[str, Any] | None = None,
     ) -> None:
         super().__init__()
-        self.town = make_town(town)
-        self.scenario = check_scenario(scenario)
-        self.density = _density(density)
+        keywords = dict(town=town, scenario=scenario, route=route, sensors=sensors, density=density,
+                        lighting=lighting, observation=observation, episode=episode)
+        self.config = self._merged_config(config, {k: v for k, v in keywords.items() if v is not None})
+        c = self.config
+        self.episode = c["episode"]
+        self.town = make_town(c["town"])
+        self.scenario = check_scenario(c["scenario"])
+        self.density = _density(c["density"])
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         self.render_mode = render_mode
+        lighting = c["lighting"]
         if lighting not in (None, "random") and not isinstance(lighting, Lighting):
             raise ValueError("lighting must be None, 'random' or a Lighting")
         self.lighting_option = lighting
+        self.highway_observation: HighwayObservation | None = None
+        observation, sensors = c["observation"], c["sensors"]
+        if isinstance(observation, dict):
+            ego = EgoParams()
+            self.highway_observation = HighwayObservation(self.town, observation, (ego.length, ego.width),
+                                                          lambda: self.np_random)
+            observation = "highway"
         self.observation_mode = observation or ("sensors" if sensors is not None else "letfuser")
-        if self.observation_mode not in ("letfuser", "sensors"):
-            raise ValueError(f"observation must be 'letfuser' or 'sensors', got {self.observation_mode!r}")
-        self._route_option = route
+        if self.observation_mode not in _OBSERVATION_MODES + ("highway",):
+            raise ValueError(f"observation must be one of {', '.join(map(repr, _OBSERVATION_MODES))} or a "
+                             f"highway-env observation config "
+                             f"{{'type': one of {', '.join(HIGHWAY_OBSERVATION_TYPES)}}}, "
+                             f"got {self.observation_mode!r}")
+        self._route_option = c["route"]
+        self._decision_repeat = c["decision_repeat"]
+        if self._decision_repeat != 1:  # one env step (and one rendered frame) per decision
+            self.metadata = {**type(self).metadata, "render_fps": 1.0 / (DT * self._decision_repeat)}
+        self._normalised_action = bool(c["action"]["normalised"])
         scene = prepared_scene(self.town)
         self._rig = SensorSuite(LETFUSER_RIG_WITH_SEMANTICS_DICTS, scene)
         self._gnss_ref = (0.0, 0.0)
         if self.observation_mode == "sensors":
             self.suite = SensorSuite(sensors or [], scene)
             self.observation_space = self._sensor_space(self.suite)
+        elif self.highway_observation is not None:
+            self.suite = SensorSuite(sensors or [], scene)
+            self.observation_space = self.highway_observation.space
+        elif self.observation_mode == "state":
+            self.suite = SensorSuite(sensors or [], scene)
+            n = len(STATE_FEATURES)
+            low = np.full(n, 0.0, np.float32)
+            high = np.full(n, 1.0, np.float32)
+            high[0] = SPEED_BOUND_MPS
+            low[1:3], high[1:3] = -TARGET_POINT_BOUND_M, TARGET_POINT_BOUND_M
+            self.observation_space = spaces.Box(low, high, dtype=np.float32)
         else:
             self.suite = self._rig
             self.observation_space = spaces.Dict({
-                "rgb": spaces.Box(0, 255, (160, 768, 3), np.uint8),
-                "depth": spaces.Box(0.0, 1000.0, (160, 768), np.float32),
+                "rgb": spaces.Box(0, 255, (DEFAULT_RIG.height, DEFAULT_RIG.strip_width, 3), np.uint8),
+                "depth": spaces.Box(0.0, DEPTH_FAR_M, (DEFAULT_RIG.height, DEFAULT_RIG.strip_width), np.float32),
                 "gps": spaces.Box(-90.0, 90.0, (2,), np.float64),
                 "compass": spaces.Box(0.0, 2 * np.pi, (1,), np.float32),
-                "speed": spaces.Box(0.0, 100.0, (1,), np.float32),
-                "target_point": spaces.Box(-1e4, 1e4, (2,), np.float32),
-                "command": spaces.Discrete(6),
+                "speed": spaces.Box(0.0, SPEED_BOUND_MPS, (1,), np.float32),
+                "target_point": spaces.Box(-TARGET_POINT_BOUND_M, TARGET_POINT_BOUND_M, (2,), np.float32),
+                "command": spaces.Discrete(N_COMMANDS),
             })
-        self.action_space = spaces.Box(np.array([-1.0, 0.0, 0.0], np.float32), np.array([1.0, 1.0, 1.0], np.float32),
-                                       dtype=np.float32)
+        if self._normalised_action:
+            self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
+        else:
+            self.action_space = spaces.Box(np.array([-1.0, 0.0, 0.0], np.float32),
+                                           np.array([1.0, 1.0, 1.0], np.float32), dtype=np.float32)
         self.world: World | None = None
         self.route: DenseRoute | None = None
         self.events: list[ScenarioEvent] = []
@@ -156,6 +324,51 @@ class DrivingEnv(gym.Env):
         self._last_frames: dict[str, Any] = {}
         self._last_input: dict[str, Any] = {}
         self._last_control = np.zeros(3)
+
+    # ------------------------------------------------------------------ configuration
+    @classmethod
+    def _merged_config(cls, config: dict[str, Any] | None, keywords: dict[str, Any]) -> dict[str, Any]:
+        """``default_config()`` updated with ``config`` and the given keyword arguments, validated.
+
+        Raises:
+            TypeError: ``config`` is not a dict, or a value has the wrong type.
+            ValueError: an unknown key (the valid ones named), a key given twice, or a bad value.
+        """
+        merged = cls.default_config()
+        if config is None:
+            config = {}
+        if not isinstance(config, dict):
+            raise TypeError(f"config must be a dict, got {type(config).__name__}")
+        unknown = sorted(set(config) - set(merged), key=str)
+        if unknown:
+            raise ValueError(f"unknown DrivingEnv config key(s) {', '.join(map(repr, unknown))}; "
+                             f"valid keys: {', '.join(merged)}")
+        twice = sorted(set(config) & set(keywords))
+        if twice:
+            raise ValueError(f"DrivingEnv: {', '.join(twice)} given both as a keyword argument and in config; "
+                             "give each in one place")
+        action = dict(merged["action"])
+        merged.update(config)
+        merged.update(keywords)
+        merged["action"] = _action_config(action, merged["action"])
+        merged["episode"] = _episode(merged["episode"])
+        repeat = merged["decision_repeat"]
+        if not isinstance(repeat, (int, np.integer)) or isinstance(repeat, bool) or repeat < 1:
+            raise ValueError(f"config decision_repeat must be an integer >= 1 (physics ticks per step), got {repeat!r}")
+        for key in _REWARD_KEYS:
+            value = merged[key]
+            if not isinstance(value, Real) or isinstance(value, bool) or not math.isfinite(value):
+                raise ValueError(f"config {key} must be a finite number, got {value!r}")
+        length = merged["route_length"]
+        if length is not None:
+            ok = isinstance(length, (tuple, list)) and len(length) == 2 and \
+                all(isinstance(x, Real) and not isinstance(x, bool) and math.isfinite(x) for x in length) and \
+                0 < length[0] <= length[1]
+            if not ok:
+                raise ValueError(f"config route_length must be None or (min, max) metres with 0 < min <= max, "
+                                 f"got {length!r}")
+            merged["route_length"] = (float(length[0]), float(length[1]))
+        return merged
 
     # ------------------------------------------------------------------ spaces
     @staticmethod
@@ -187,7 +400,7 @@ class DrivingEnv(gym.Env):
         self.route = spec.route
         self.events = spec.events
         if not self.events and self.scenario == "1WA" and route_opt is None:
-            from envs.scenarios.adversarial import random_events
+            from letfuser_bench.envs.scenarios.adversarial import random_events
 
             self.events = random_events(self.town, self.route, self.np_random)
         light_opt = options.get("lighting", self.lighting_option)
@@ -195,7 +408,7 @@ class DrivingEnv(gym.Env):
             light_opt if isinstance(light_opt, Lighting) else None)
         r = self.route
         self.world.reset(EgoState(float(r.points[0, 0]), float(r.points[0, 1]), float(r.yaw[0]), 0.0))
-        from envs.scenarios.adversarial import ScenarioRunner
+        from letfuser_bench.envs.scenarios.adversarial import ScenarioRunner
 
         self.scenario_runner = ScenarioRunner(self.world, r, self.events if self.scenario == "1WA" else [],
                                               np.random.default_rng(world_seed + 1))
@@ -203,7 +416,7 @@ class DrivingEnv(gym.Env):
         self._route_fwd = np.gradient(r.points, axis=0)
         self._plan_pos = 0
         self._progress_index = 0
-        self._timeout = int(0.8 * r.length + 5)
+        self._timeout = self.episode.route_timeout_s(r.length)
         self._still_time = 0.0
         self._last_collision: dict[tuple[int, int], float] = {}
         self._red_seen: set[int] = set()
@@ -222,27 +435,56 @@ class DrivingEnv(gym.Env):
             return RouteSpec(route_opt)
         if route_opt is not None:
             return RouteSpec(plan_route(self.town, np.asarray(route_opt, np.float64)))
-        return RouteSpec(random_route(self.town, np.random.default_rng(int(self.np_random.integers(2**31 - 1)))))
+        rng = np.random.default_rng(int(self.np_random.integers(2**31 - 1)))
+        length = self.config["route_length"]
+        if length is None:
+            return RouteSpec(random_route(self.town, rng))
+        return RouteSpec(random_route(self.town, rng, min_length=length[0], max_length=length[1]))
 
-    def step(self, action: np.ndarray) -> tuple[dict, float, bool, bool, dict]:
+    def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict]:
+        """Hold ``action`` for ``decision_repeat`` physics ticks (fewer if the episode ends).
+
+        Returns the observation after the last tick, the reward summed over the ticks,
+        ``terminated``, ``truncated`` and ``info`` (its ``collisions`` those of every tick).
+        """
         if self.world is None:
             raise RuntimeError("call reset() before step()")
-        a = np.asarray(action, np.float64).reshape(-1)
-        if a.shape != (3,) or not np.all(np.isfinite(a)):
-            raise ValueError(f"action must be 3 finite numbers [steer, throttle, brake], got {action!r}")
-        a = np.clip(a, self.action_space.low, self.action_space.high)
-        self._last_control = a
+        steer, throttle, brake = self._control(action)
         w = self.world
-        w.ego_intent = self._next_connector()
-        report = w.step(float(a[0]), float(a[1]), float(a[2]))
-        self.last_collisions = report.collisions
-        self.scenario_runner.tick(w.time)
-        reward = self._reward(report.collisions)
-        terminated, truncated = self._done()
-        if terminated and self._off_route:
-            reward -= 20.0
+        c = self.config
+        reward = 0.0
+        collisions: list = []
+        terminated = truncated = False
+        for _ in range(self._decision_repeat):
+            w.ego_intent = self._next_connector()
+            report = w.step(steer, throttle, brake)
+            collisions.extend(report.collisions)
+            self.scenario_runner.tick(w.time)
+            reward += self._reward(report.collisions)
+            terminated, truncated = self._done()
+            if terminated and self._off_route:
+                reward += c["off_route_reward"]
+            if terminated or truncated:
+                break
+        self.last_collisions = collisions
         obs = self._observe()
-        return obs, float(reward), terminated, truncated, self._info(report.collisions)
+        return obs, float(reward), terminated, truncated, self._info(collisions)
+
+    def _control(self, action: np.ndarray) -> tuple[float, float, float]:
+        """``(steer, throttle, brake)`` of an action of the action space, clipped to it (also kept for the HUD)."""
+        a = np.asarray(action, np.float64).reshape(-1)
+        if self._normalised_action:
+            if a.shape != (2,) or not np.all(np.isfinite(a)):
+                raise ValueError(f"action must be 2 finite numbers [steer, pedal] in [-1, 1] "
+                                 f"(pedal > 0 throttle, < 0 brake), got {action!r}")
+            a = np.clip(a, -1.0, 1.0)
+            a = np.array([a[0], max(0.0, a[1]), max(0.0, -a[1])])  # pedal: throttle | brake
+        else:
+            if a.shape != (3,) or not np.all(np.isfinite(a)):
+                raise ValueError(f"action must be 3 finite numbers [steer, throttle, brake], got {action!r}")
+            a = np.clip(a, self.action_space.low, self.action_space.high)
+        self._last_control = a
+        return float(a[0]), float(a[1]), float(a[2])
 
     # ------------------------------------------------------------------ progress & reward
     def _reward(self, collisions: list) -> float:
@@ -254,11 +496,12 @@ class DrivingEnv(gym.Env):
         while k < len(r) - 1 and float(np.dot(pos - r.points[k], fwd[k])) > 0:
             k += 1
         self._progress_index = k
-        reward = 0.1 * float(r.cum[k] - r.cum[old])
+        cfg = self.config
+        reward = cfg["progress_reward"] * float(r.cum[k] - r.cum[old])
         for c in collisions:
             key = (int(c.cls), c.other_id)
-            if w.time - self._last_collision.get(key, -np.inf) > 5.0:
-                reward -= 10.0
+            if w.time - self._last_collision.get(key, -np.inf) > self.episode.collision_dedup_time_s:
+                reward += cfg["collision_reward"]
             self._last_collision[key] = w.time
         lane = w.ego_lane
         lights = w.traffic.lights
@@ -266,7 +509,7 @@ class DrivingEnv(gym.Env):
             end_d = w.town.lanes.length[lane] - w.ego_s
             if end_d < 0.5 and lights.lane_state[lane] == LightState.RED and lane not in self._red_seen:
                 self._red_seen.add(lane)
-                reward -= 5.0
+                reward += cfg["red_light_reward"]
         return reward
 
     def _next_connector(self, within: float = 8.0) -> int:
@@ -284,12 +527,14 @@ class DrivingEnv(gym.Env):
     def _done(self) -> tuple[bool, bool]:
         r, w = self.route, self.world
         pos = w.ego.state.position
-        completed = self._progress_index >= len(r) - 2 and float(np.linalg.norm(pos - r.points[-1])) < 10.0
+        e = self.episode
+        completed = self._progress_index >= len(r) - 2 and \
+            float(np.linalg.norm(pos - r.points[-1])) < e.completion_distance_m
         lo = max(self._progress_index - 1, 0)
-        d = float(np.min(np.linalg.norm(r.points[lo:lo + 5] - pos, axis=1)))
-        self._off_route = d >= 30.0
-        self._still_time = self._still_time + DT if w.ego.state.speed < 0.1 else 0.0
-        truncated = w.time >= self._timeout or self._still_time >= 180.0
+        d = float(np.min(np.linalg.norm(r.points[lo:lo + e.route_deviation_window_points] - pos, axis=1)))
+        self._off_route = d >= e.route_deviation_max_m
+        self._still_time = self._still_time + DT if w.ego.state.speed < e.blocked_speed_mps else 0.0
+        truncated = w.time >= self._timeout or self._still_time >= e.blocked_time_s
         return completed or self._off_route, truncated and not completed
 
     # ------------------------------------------------------------------ observation
@@ -307,14 +552,26 @@ class DrivingEnv(gym.Env):
         self._last_input = data
         return data
 
-    def _observe(self) -> dict[str, Any]:
+    def _observe(self) -> Any:
         if self.observation_mode == "letfuser":
             return self._observe_letfuser()
+        if self.observation_mode == "state":
+            return self._observe_state()
+        if self.highway_observation is not None:
+            self._last_input = {}  # no sensors read: a fresh (empty) input_data per tick
+            return self.highway_observation.observe(self.world, self._route_lanes_ahead())
         obs = {}
         for sid, (_, value) in self.read_sensors().items():
             if sid in self.observation_space.spaces:
                 obs[sid] = np.array([value["speed"]], np.float32) if isinstance(value, dict) else value
         return obs
+
+    def _route_lanes_ahead(self) -> np.ndarray:
+        """Lane ids of the route from the ego's progress point on, each once, in driving order."""
+        lanes = self.route.lanes[self._progress_index:]
+        if lanes.size == 0:
+            return lanes
+        return lanes[np.concatenate([[True], lanes[1:] != lanes[:-1]])]
 
     def render_rig(self) -> dict[str, np.ndarray]:
         """The LeTFuser rig's strips for the current tick, whatever the observation mode:
@@ -339,6 +596,16 @@ class DrivingEnv(gym.Env):
             "target_point": target.astype(np.float32), "command": int(command),
         }
 
+    def _observe_state(self) -> np.ndarray:
+        """The ``observation="state"`` vector (see :data:`STATE_FEATURES`), clipped to its space."""
+        self._last_input = {}  # no sensors read
+        target, command = self._target_and_command()
+        v = np.zeros(len(STATE_FEATURES), np.float32)
+        v[0] = min(max(self.world.ego.state.speed, 0.0), SPEED_BOUND_MPS)
+        v[1:3] = np.clip(target, -TARGET_POINT_BOUND_M, TARGET_POINT_BOUND_M)
+        v[3 + int(command)] = 1.0
+        return v
+
     def _target_and_command(self) -> tuple[np.ndarray, int]:
         """Next global-plan point ≥ 4 m away, in the LeTFuser frame (x right, y = −forward)."""
         r, w = self.route, self.world
@@ -351,10 +618,7 @@ class DrivingEnv(gym.Env):
         yaw = w.ego.state.yaw
         fwd = d[0] * math.cos(yaw) + d[1] * math.sin(yaw)
         right = -d[0] * math.sin(yaw) + d[1] * math.cos(yaw)
-        option = int(r.options[k])
-        if option < 1:
-            option = LANEFOLLOW
-        return np.array([right, -fwd]), option - 1
+        return np.array([right, -fwd]), command_index(r.options[k])
 
     def _info(self, collisions: list) -> dict[str, Any]:
         w, r = self.world, self.route
@@ -371,7 +635,7 @@ class DrivingEnv(gym.Env):
         }
         if self.observation_mode == "letfuser" and self._last_frames:
             f = self._last_frames
-            info["semantics"] = build_strip("semantic", *(f[f"semantics_{x}"].semantic for x in ("left", "front", "right")))
+            info["semantics"] = build_strip("semantic", *(f[f"semantics_{x}"].semantic for x in CAMERA_POSITIONS))
         return info
 
     # ------------------------------------------------------------------ rendering
@@ -384,7 +648,7 @@ class DrivingEnv(gym.Env):
         """The three RGB views, depth and semantics strips, a top-down view and a HUD (RGB uint8)."""
         import cv2
 
-        from envs.world.topdown import TopDownRenderer
+        from letfuser_bench.envs.world.topdown import TopDownRenderer
 
         w = self.world
         if self.suite is self._rig and self._last_frames:
@@ -403,11 +667,11 @@ class DrivingEnv(gym.Env):
                                   (s.x, s.y, s.yaw, w.ego_params.length, w.ego_params.width), self.route.points)
         hud = np.full((160, 320, 3), 25, np.uint8)
         target, command = self._target_and_command()
-        names = ["LEFT", "RIGHT", "STRAIGHT", "LANEFOLLOW", "CHANGELANELEFT", "CHANGELANERIGHT"]
         st, th, br = self._last_control
-        lines = [f"t {w.time:6.1f} s   speed {s.speed:5.2f} m/s", f"command {names[command]}",
+        lines = [f"t {w.time:6.1f} s   speed {s.speed:5.2f} m/s", f"command {RoadOption(command + 1).name}",
                  f"steer {st:+.2f} throttle {th:.2f} brake {br:.2f}",
-                 f"route {100 * self.route.cum[self._progress_index] / max(self.route.length, 1):5.1f} %  {self.scenario}"]
+                 f"route {100 * self.route.cum[self._progress_index] / max(self.route.length, 1):5.1f} %  "
+                 f"{self.scenario}"]
         for i, line in enumerate(lines):
             cv2.putText(hud, line, (8, 28 + 34 * i), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (235, 235, 235), 1, cv2.LINE_AA)
         right = np.concatenate([td, hud], axis=0)
@@ -418,7 +682,7 @@ class DrivingEnv(gym.Env):
 def _strips(frames: dict[str, Any], semantics: bool = True) -> dict[str, np.ndarray]:
     """The LeTFuser strips from the rig's raw camera frames: ``rgb`` (160, 768, 3) uint8,
     ``depth`` (160, 768) float32 [m] and, if asked, ``semantics`` (160, 768) uint8."""
-    sides = ("left", "front", "right")
+    sides = CAMERA_POSITIONS
     out = {"rgb": build_strip("rgb", *(frames[f"rgb_{s}"].bgra for s in sides)),
            "depth": build_strip("depth", *(frames[f"depth_{s}"].depth for s in sides)).astype(np.float32)}
     if semantics:

@@ -1,6 +1,6 @@
 """One simulated world: a town, its traffic, the ego, collisions; stepped at 20 Hz.
 
-This is the physics layer under :class:`envs.driving_env.DrivingEnv` (which
+This is the physics layer under :class:`letfuser_bench.envs.driving_env.DrivingEnv` (which
 adds sensors, routes and the Gymnasium contract). It knows nothing of agents
 or scores; it reports what happened (collisions with their other party) and
 exposes the privileged state criteria and the expert read.
@@ -11,12 +11,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from envs.actors.collision import CollisionClass, Footprints, boxes_overlap, separation_vector
-from envs.actors.ego import EgoParams, EgoState, EgoVehicle
-from envs.actors.traffic import Traffic, TrafficDensity
-from envs.actors.vehicles import ObstacleEntry
-from envs.world.geometry import BoxSet, box_corners_2d
-from envs.world.town import Town, make_town
+from letfuser_bench.envs.actors.collision import CollisionClass, Footprints, boxes_overlap, separation_vector
+from letfuser_bench.envs.actors.ego import EgoParams, EgoState, EgoVehicle
+from letfuser_bench.envs.actors.traffic import Traffic, TrafficDensity
+from letfuser_bench.envs.actors.vehicles import ObstacleEntry
+from letfuser_bench.envs.world.geometry import BoxSet, box_corners_2d
+from letfuser_bench.envs.world.town import Town, make_town
 
 __all__ = ["DT", "Collision", "World"]
 
@@ -159,7 +159,8 @@ class World:
         for c in hits:
             if c.other_id >= PROP_ID_BASE:
                 p = self.props[c.other_id - PROP_ID_BASE]
-                out.append(box_corners_2d(p.center[None], np.array([p.length]), np.array([p.width]), np.array([p.yaw]))[0])
+                out.append(box_corners_2d(p.center[None], np.array([p.length]), np.array([p.width]),
+                                          np.array([p.yaw]))[0])
             elif c.cls == CollisionClass.LAYOUT:
                 out.append(scenery.collision._corners[c.other_id])
             else:
@@ -219,11 +220,11 @@ class World:
         """Props and scripted pedestrians on the road, as obstacles for NPCs."""
         out = []
         for p in self.props:
-            for lane, ss, lat, dist in self.town.lanes.project_per_lane(p.center, 0.5 * p.width + 1.6):
+            for lane, ss, _lat, _dist in self.town.lanes.project_per_lane(p.center, 0.5 * p.width + 1.6):
                 out.append(ObstacleEntry(lane, ss, 0.5 * p.length, 0.0))
         ped = self.traffic.pedestrians
         for i in ped.active[ped.state[ped.active] == 3]:  # PedState.FREE
-            for lane, ss, lat, dist in self.town.lanes.project_per_lane(np.array([ped.x[i], ped.y[i]]), 2.2):
+            for lane, ss, _lat, _dist in self.town.lanes.project_per_lane(np.array([ped.x[i], ped.y[i]]), 2.2):
                 out.append(ObstacleEntry(lane, ss, 0.5, 0.0))
         return out
 

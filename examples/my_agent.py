@@ -3,7 +3,7 @@
 It asks for a speedometer only and drives straight on at about 4 m/s.
 Replace run_step with your driving; see agents/base.py for the interface.
 """
-from agents.base import AutonomousAgent, VehicleControl
+from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
 
 
 def get_entry_point():

@@ -10,7 +10,7 @@ Each route run writes, under ``$LETFUSER_TRACE_DIR/<pid>-<n>/``:
   the GNSS and the compass); speed [m/s]; the predicted waypoints and the target point (the
   model's ego frame: x right, y = −forward) [m]; the command; the applied steer, throttle and
   brake, and the parts they came from (PID, MLP, the desired speed [m/s]); the red-light
-  head's probability; with ``"lamp_stop"`` set, the lamp detector's probability and whether it braked;
+  head's probability;
 * ``rgb_<tick>.png``: the network's 160×768 RGB strip every ``$LETFUSER_TRACE_EVERY`` ticks
   (default 10, i.e. 0.5 s at 20 Hz; 0 saves none).
 
@@ -28,10 +28,10 @@ from typing import Any
 import cv2
 import numpy as np
 
-from agents.base import AgentInputError, VehicleControl
-from agents.baselines import compass_to_yaw, gps_to_world
-from agents.letfuser.agent import LeTFuserAgent
-from agents.letfuser.sensors import rgb_strip
+from letfuser_bench.agents.base import AgentInputError, VehicleControl
+from letfuser_bench.agents.baselines import compass_to_yaw, gps_to_world
+from letfuser_bench.agents.letfuser.agent import LeTFuserAgent
+from letfuser_bench.agents.letfuser.sensors import rgb_strip
 
 _RUNS = itertools.count()
 
@@ -70,8 +70,6 @@ class TraceLeTFuserAgent(LeTFuserAgent):
             "pid_steer": decision.pid_steer, "pid_throttle": decision.pid_throttle,
             "mlp_steer": decision.mlp_steer, "mlp_throttle": decision.mlp_throttle,
             "desired_speed": decision.desired_speed, "red_light": round(float(out["red_light"][0]), 5),
-            "lamp_red_light": None if self.lamp_red_light is None else round(self.lamp_red_light, 5),
-            "lamp_stopped": self.lamp_stopped,
         }
         self.trace_dir.mkdir(parents=True, exist_ok=True)
         with (self.trace_dir / "trace.jsonl").open("a") as f:

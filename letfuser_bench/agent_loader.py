@@ -14,7 +14,10 @@ Accepted forms of SPEC, tried in this order:
    ``get_entry_point()`` returning the class name (leaderboard style).
 
 A file may live anywhere: it is imported under a unique module name, and its
-directory is put on ``sys.path`` so that it can import its siblings.
+directory is put on ``sys.path`` so that it can import its siblings. A file
+written for the CARLA leaderboard (``import carla``,
+``from leaderboard.autoagents.autonomous_agent import AutonomousAgent``) runs
+unchanged: :mod:`letfuser_bench.compat` provides those names.
 
 A bad SPEC raises :class:`AgentSpecError` with one line naming the problem and
 the valid forms. :func:`instantiate_agent` makes the per-route instance and
@@ -36,7 +39,8 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
-from agents.base import AutonomousAgent
+from letfuser_bench import compat
+from letfuser_bench.agents.base import AutonomousAgent
 from letfuser_bench.scoring.statistics import Failure
 from letfuser_bench.sensor_limits import InvalidSensorsError, SensorLimits, validate_sensors
 
@@ -52,11 +56,11 @@ __all__ = [
 ]
 
 AGENT_REGISTRY: dict[str, str] = {
-    "expert": "agents.expert:ExpertAgent",
-    "letfuser": "agents.letfuser:LeTFuserAgent",
-    "still": "agents.baselines:StillAgent",
-    "constant": "agents.baselines:ConstantAgent",
-    "blind": "agents.baselines:BlindAgent",
+    "expert": "letfuser_bench.agents.expert:ExpertAgent",
+    "letfuser": "letfuser_bench.agents.letfuser:LeTFuserAgent",
+    "still": "letfuser_bench.agents.baselines:StillAgent",
+    "constant": "letfuser_bench.agents.baselines:ConstantAgent",
+    "blind": "letfuser_bench.agents.baselines:BlindAgent",
 }
 """Built-in agents: name → ``module:Class``."""
 
@@ -131,7 +135,7 @@ def _class_from_module(module: ModuleType, class_name: str | None, where: str, s
             )
         try:
             class_name = entry()
-        except Exception as exc:  # noqa: BLE001 - user code
+        except (Exception, SystemExit) as exc:  # noqa: BLE001 - user code (sys.exit() there too)
             raise AgentSpecError(
                 f"agent {spec!r}: {where}: get_entry_point() raised {type(exc).__name__}: {exc}"
             ) from None
@@ -152,7 +156,7 @@ def _import_module(name: str, spec: str) -> ModuleType:
         if exc.name and (name == exc.name or name.startswith(exc.name + ".")):
             raise AgentSpecError(f"agent {spec!r}: no module named {exc.name!r}; {_FORMS}; {_names_hint()}") from None
         raise AgentSpecError(f"agent {spec!r}: importing {name} failed: {type(exc).__name__}: {exc}") from None
-    except Exception as exc:  # noqa: BLE001 - user code at import
+    except (Exception, SystemExit) as exc:  # noqa: BLE001 - user code at import (sys.exit() there too)
         raise AgentSpecError(f"agent {spec!r}: importing {name} failed: {type(exc).__name__}: {exc}") from None
 
 
@@ -175,7 +179,7 @@ def _import_file(path: Path, spec: str) -> ModuleType:
     sys.modules[module_name] = module
     try:
         module_spec.loader.exec_module(module)
-    except Exception as exc:  # noqa: BLE001 - user code at import
+    except (Exception, SystemExit) as exc:  # noqa: BLE001 - user code at import (sys.exit() there too)
         del sys.modules[module_name]
         raise AgentSpecError(f"agent {spec!r}: importing {path} failed: {type(exc).__name__}: {exc}") from None
     return module
@@ -204,8 +208,12 @@ def resolve_agent(spec: str) -> ResolvedAgent:
 
     Raises :class:`AgentSpecError` naming the problem and the valid forms.
     Importing the agent's module runs its top-level code; an exception there
-    is an AgentSpecError too (a bad spec, not a route failure).
+    is an AgentSpecError too (a bad spec, not a route failure). The CARLA-side
+    names (``carla``, ``leaderboard.autoagents``, ...) are made importable first
+    where no real package provides them (:mod:`letfuser_bench.compat`), so a
+    leaderboard agent file loads unchanged.
     """
+    compat.install()
     if not isinstance(spec, str) or not spec.strip():
         raise AgentSpecError(f"empty agent spec; {_FORMS}; {_names_hint()}")
     spec = spec.strip()
@@ -215,7 +223,7 @@ def resolve_agent(spec: str) -> ResolvedAgent:
         module_name, class_name = target.split(":")
         try:
             module = importlib.import_module(module_name)
-        except Exception as exc:  # noqa: BLE001 - agent code at import
+        except (Exception, SystemExit) as exc:  # noqa: BLE001 - agent code at import (sys.exit() there too)
             raise AgentSpecError(
                 f"registered agent {spec!r} ({target}) cannot be imported: {type(exc).__name__}: {exc}"
             ) from None
@@ -226,7 +234,7 @@ def resolve_agent(spec: str) -> ResolvedAgent:
         if ep.name == spec:
             try:
                 obj = ep.load()
-            except Exception as exc:  # noqa: BLE001 - plug-in code
+            except (Exception, SystemExit) as exc:  # noqa: BLE001 - plug-in code (sys.exit() there too)
                 raise AgentSpecError(
                     f"agent plug-in {spec!r} ({ep.value}) failed to load: {type(exc).__name__}: {exc}"
                 ) from None

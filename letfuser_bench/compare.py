@@ -10,17 +10,20 @@ of the routes, seeded: the same files give the same figures). Per-route DS
 varies far more between routes than between agents, so a difference over a few
 routes says little; the interval says how little.
 
-Exit status: 0, or 2 for bad input (a missing or malformed file, files over
-different route files, no route in common).
+Exit status: 0, or 2 for bad input (a missing or malformed file, a file edited
+by hand — scores that do not follow from its records, or a records checksum
+that does not match, see ``ResultsFile.verify`` —, files over different route
+files, no route in common).
 """
 from __future__ import annotations
 
 import argparse
 import sys
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -74,7 +77,9 @@ def _load(path: str) -> dict[str, Any]:
     from letfuser_bench.results import ResultsFile, ResultsFileError
 
     try:
-        return ResultsFile.load(path).data
+        results = ResultsFile.load(path)
+        results.verify()  # a hand-edited score would move the comparison
+        return results.data
     except ResultsFileError as exc:
         raise BadInput(f"{exc}; pass a file written by python -m letfuser_bench.run") from None
 

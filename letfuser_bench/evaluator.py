@@ -1,6 +1,6 @@
 """One route: environment + agent + criteria, tick by tick.
 
-The harness drives the same :class:`envs.driving_env.DrivingEnv` that a
+The harness drives the same :class:`letfuser_bench.envs.driving_env.DrivingEnv` that a
 Gymnasium user drives, with the agent's sensor list. Faults inside the agent
 are recorded as the leaderboard records them and never escape:
 
@@ -17,21 +17,22 @@ import sys
 import time
 import traceback
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from agents.base import Location, RoadOption, Rotation, Transform, VehicleControl
-from envs.driving_env import DrivingEnv, RouteSpec
-from envs.sensors import gnss_from_location
+from letfuser_bench.agents.base import Location, RoadOption, Rotation, Transform, VehicleControl
+from letfuser_bench.envs.driving_env import DrivingEnv, RouteSpec
+from letfuser_bench.envs.sensors import gnss_from_location
 from letfuser_bench.agent_loader import instantiate_agent
+from letfuser_bench.callbacks import ControlHook, DriveCallback, RouteEnd, RouteStart, Tick, VideoRecorder
 from letfuser_bench.routes import PlannedRoute
 from letfuser_bench.scoring.criteria import RouteMonitor
 from letfuser_bench.scoring.rules import RuleSet, get_ruleset
 from letfuser_bench.scoring.statistics import Failure, build_route_record, route_status
 
-__all__ = ["RouteJob", "RouteOutcome", "run_route", "route_seed", "global_plans", "AGENT_TORCH_THREADS"]
+__all__ = ["DriveCallback", "ControlHook", "RouteJob", "RouteOutcome", "run_route", "route_seed", "global_plans",
+           "AGENT_TORCH_THREADS"]
 
 
 @dataclass(frozen=True)
@@ -53,6 +54,10 @@ class RouteJob:
             (position × repetitions + repetition); it keys the route's seed, so that a
             ``--routes-subset`` run drives each route in the traffic of the full run.
             None: ``index`` (the whole file is run).
+        reset_seed: the env's reset seed; None: :func:`route_seed` of (seed, seed_key, repetition).
+            Data collection derives its own.
+        density: background traffic preset ('none', 'light', 'normal', 'busy'); None: the env's default.
+        lighting: None (the env's fixed lighting) or 'random' (drawn from the reset seed).
     """
 
     index: int
@@ -67,11 +72,20 @@ class RouteJob:
     agent_timeout: float = 60.0
     record_dir: str | None = None
     seed_index: int | None = None
+    reset_seed: int | None = None
+    density: str | None = None
+    lighting: str | None = None
 
     @property
     def seed_key(self) -> int:
         """The index that keys this route run's seed (``seed_index``, else ``index``)."""
         return self.index if self.seed_index is None else self.seed_index
+
+    @property
+    def env_seed(self) -> int:
+        """The env's reset seed (``reset_seed``, else :func:`route_seed` of the run seed, ``seed_key``
+        and the repetition)."""
+        return route_seed(self.seed, self.seed_key, self.repetition) if self.reset_seed is None else self.reset_seed
 
 
 @dataclass
@@ -84,6 +98,7 @@ class RouteOutcome:
     error: str = ""
     wall_time: float = 0.0
     sim_time: float = 0.0
+    completed: bool = False  # the criteria saw the route completed
 
 
 AGENT_TORCH_THREADS = 1
@@ -113,7 +128,7 @@ def route_seed(seed: int, index: int, repetition: int) -> int:
 
 def global_plans(route) -> tuple[list[tuple[dict[str, float], RoadOption]], list[tuple[Transform, RoadOption]]]:
     """The route downsampled to about one point per 50 m, as GPS and world entries."""
-    from envs.world.routing import downsample_indices
+    from letfuser_bench.envs.world.routing import downsample_indices
 
     gps, world = [], []
     for k in downsample_indices(route):
@@ -132,18 +147,38 @@ def _record(job: RouteJob, rules: RuleSet, status: str, rc: float, events, lengt
                               duration_system_s=system, ruleset=rules)
 
 
-def run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] | None = None) -> RouteOutcome:
+def run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] | None = None,
+              callbacks: Sequence[DriveCallback] = (), hooks: Sequence[ControlHook] = ()) -> RouteOutcome:
     """Run one route with a fresh agent; never raises for agent faults. The agent runs with
-    :data:`AGENT_TORCH_THREADS`; the caller's torch thread count is restored afterwards."""
+    :data:`AGENT_TORCH_THREADS`; the caller's torch thread count is restored afterwards.
+
+    ``callbacks`` watch the drive (:mod:`letfuser_bench.callbacks`; with ``job.record_dir`` a
+    :class:`~letfuser_bench.callbacks.VideoRecorder` is added last); ``hooks`` turn the agent's
+    control into the executed one, in their order."""
+    watchers = list(callbacks) + ([VideoRecorder(job.record_dir)] if job.record_dir is not None else [])
     before = _pin_torch_threads()
+    outcome: RouteOutcome | None = None
     try:
-        return _run_route(job, agent_cls, progress)
+        outcome = _run_route(job, agent_cls, progress, watchers, tuple(hooks))
+        return outcome
     finally:
         if before is not None:
             sys.modules["torch"].set_num_threads(before)
+        end = RouteEnd(job, outcome.record if outcome is not None else None,
+                       outcome.completed if outcome is not None else False)
+        for cb in watchers:
+            cb.on_route_end(end)
 
 
-def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] | None) -> RouteOutcome:
+def _execute(hooks: tuple[ControlHook, ...], tick: int, control: VehicleControl) -> VehicleControl:
+    """``control`` after every hook, in order (the same object without hooks)."""
+    for hook in hooks:
+        control = hook.executed(tick, control)
+    return control
+
+
+def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] | None,
+               callbacks: list[DriveCallback], hooks: tuple[ControlHook, ...]) -> RouteOutcome:
     rules = get_ruleset(job.ruleset)
     t_start = time.perf_counter()
     length = job.route.dense.length
@@ -157,14 +192,14 @@ def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None]
     monitor = None
     failure: Failure | None = None
     error = ""
-    writer = None
     executor = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="agent")
     try:
         try:
             env = DrivingEnv(town=job.route.town, scenario=job.scenario,
                              route=RouteSpec(job.route.dense, list(job.route.events), job.route.id),
-                             sensors=setup.sensors, observation="sensors")
-            obs, info = env.reset(seed=route_seed(job.seed, job.seed_key, job.repetition))
+                             sensors=setup.sensors, observation="sensors", density=job.density,
+                             lighting=job.lighting, episode=rules.episode_thresholds())
+            obs, info = env.reset(seed=job.env_seed)
         except Exception as exc:  # noqa: BLE001 - the simulator failed
             rec = _record(job, rules, Failure.SIMULATION_CRASHED.status, 0.0, [], length, 0.0,
                           time.perf_counter() - t_start)
@@ -178,8 +213,10 @@ def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None]
         except Exception as exc:  # noqa: BLE001 - agent code
             failure, error = Failure.AGENT_CRASHED, f"{type(exc).__name__}: {exc}"
         monitor = RouteMonitor(env.world, env.route, rules)
-        if job.record_dir is not None:
-            writer = _VideoWriter(Path(job.record_dir) / f"route_{job.index:03d}_{job.route.id}.mp4")
+        start = RouteStart(job, env, agent, monitor, tuple(world_plan))
+        for cb in callbacks:
+            cb.on_route_start(start)
+        k = 0
         while failure is None and not monitor.done:
             input_data = info["input_data"]
             future = executor.submit(agent.run_step, input_data, float(env.world.time))
@@ -196,27 +233,29 @@ def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None]
             if problem:
                 failure, error = Failure.AGENT_CRASHED, problem
                 break
+            tick = Tick(k, env, agent, control, _execute(hooks, k, control))
+            for cb in callbacks:
+                cb.on_control(tick)
+            executed = tick.executed
             try:
-                obs, _, _, _, info = env.step(np.array([control.steer, control.throttle, control.brake], np.float64))
+                obs, _, _, _, info = env.step(np.array([executed.steer, executed.throttle, executed.brake], np.float64))
             except Exception as exc:  # noqa: BLE001 - the simulator failed
                 rec = _record(job, rules, Failure.SIMULATION_CRASHED.status, monitor.route_completion, monitor.finish(),
                               length, env.world.time, time.perf_counter() - t_start)
                 rec["meta"]["error"] = f"{type(exc).__name__}: {exc}"
                 return RouteOutcome(rec, stop_run=True, error=traceback.format_exc())
-            collisions = env.last_collisions
-            monitor.update(collisions, env.world.time)
-            if writer is not None:
-                writer.write(env.composite_frame())
+            monitor.update(env.last_collisions, env.world.time)
+            for cb in callbacks:
+                cb.on_tick(tick)
             if progress is not None and env.world.frame % 20 == 0:
                 progress(monitor.route_completion)
+            k += 1
     finally:
         executor.shutdown(wait=False, cancel_futures=True)
         try:
             agent.destroy()
         except Exception:  # noqa: BLE001 - agent code; the record is what matters
             pass
-        if writer is not None:
-            writer.close()
     events = monitor.finish() if monitor is not None else []
     status = route_status(monitor.completed if monitor else False, events,
                           failure or (monitor.failure if monitor else None), rules)
@@ -225,7 +264,8 @@ def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None]
                   time.perf_counter() - t_start)
     if error:
         rec["meta"]["agent_error"] = error
-    return RouteOutcome(rec, setup.sensors, error=error, wall_time=time.perf_counter() - t_start, sim_time=sim_time)
+    return RouteOutcome(rec, setup.sensors, error=error, wall_time=time.perf_counter() - t_start, sim_time=sim_time,
+                        completed=bool(monitor.completed) if monitor is not None else False)
 
 
 def _control_problem(control: Any) -> str:
@@ -237,26 +277,3 @@ def _control_problem(control: Any) -> str:
             return f"run_step returned {type(control).__name__}, not a VehicleControl"
     msg = control.validation_error()
     return f"invalid control: {msg}" if msg else ""
-
-
-class _VideoWriter:
-    """MP4 of the composite view at 20 fps (OpenCV, mp4v)."""
-
-    def __init__(self, path: Path) -> None:
-        self.path = path
-        path.parent.mkdir(parents=True, exist_ok=True)
-        self._tmp = path.with_suffix(".part.mp4")
-        self._writer = None
-
-    def write(self, frame: np.ndarray) -> None:
-        import cv2
-
-        if self._writer is None:
-            h, w = frame.shape[:2]
-            self._writer = cv2.VideoWriter(str(self._tmp), cv2.VideoWriter_fourcc(*"mp4v"), 20.0, (w, h))
-        self._writer.write(np.ascontiguousarray(frame[:, :, ::-1]))
-
-    def close(self) -> None:
-        if self._writer is not None:
-            self._writer.release()
-            self._tmp.replace(self.path)

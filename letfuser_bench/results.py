@@ -1,10 +1,11 @@
 """The results file: the leaderboard's "checkpoint" JSON, written atomically, resumable.
 
-Layout (``/work/shared/specs/leaderboard.md``)::
+Layout (carla-simulator/leaderboard, leaderboard-1.0 branch,
+``leaderboard/utils/statistics_manager.py`` and ``checkpoint_tools.py``)::
 
     {"_checkpoint": {"global_record": {...}, "progress": [next_index, total], "records": [...]},
      "entry_status": "...", "eligible": bool, "sensors": [...], "labels": [...], "values": [...],
-     "_letfuser_bench": {"format_version": 1, "identity": {...}}}
+     "_letfuser_bench": {"format_version": 1, "identity": {...}, "records_sha256": "..."}}
 
 The leaderboard keys are exactly the leaderboard's. ``_letfuser_bench`` is an
 extra top-level key that says which run made the file (route set and the
@@ -26,13 +27,36 @@ Semantics:
   directory, ``fsync``, ``os.replace``. A kill at any moment leaves either the
   old file or the new one.
 * The global record, ``labels`` and ``values`` are recomputed on every write.
+* Where it writes (:func:`resolve_output_file`): only a regular file or a new
+  path. A symlink is followed: its target is written and the link kept.
+  Directories, device nodes, FIFOs, sockets and anything under ``/proc``,
+  ``/sys`` or ``/dev`` are refused.
+* One run at a time (:class:`ResultsLock`): a run holds ``fcntl.flock`` on
+  ``<results>.lock`` beside the file (which holds the owner's PID) from its
+  first check to its end; a second run on the same file is refused, naming
+  that PID. While holding it, a run removes the atomic writer's stale
+  temporaries for that file (``.<name>.XXXXXXXX.tmp``, left by a kill:
+  :func:`remove_stale_temporaries`).
+* Tamper checks on resume (:meth:`ResultsFile.verify`): every record's RC, IP
+  and DS are recomputed from its status, infractions and meta with the rule
+  set (``scoring.statistics.build_route_record``) and must agree; and
+  ``_letfuser_bench.records_sha256`` (sha256 over the canonical JSON of
+  ``_checkpoint.records`` but their wall-clock ``duration_system``,
+  :func:`records_sha256`, rewritten on every save)
+  must match. A file written before the checksum existed has none: it is
+  accepted once its numbers pass the recompute (:attr:`ResultsFile.checksum_missing`
+  says so, and the next save adds the checksum).
 """
 from __future__ import annotations
 
+import errno
+import fcntl
 import hashlib
 import json
 import math
 import os
+import re
+import stat
 import tempfile
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, fields
@@ -49,7 +73,10 @@ from letfuser_bench.scoring.statistics import (
     ROUTE_STATUSES,
     STATUS_PERFECT,
     Failure,
+    InfractionEvent,
+    InfractionType,
     build_global_record,
+    build_route_record,
     final_entry_status,
     global_labels_values,
 )
@@ -60,6 +87,14 @@ __all__ = [
     "RERUN_STATUSES",
     "ResultsFileError",
     "ResultsMismatchError",
+    "ResultsTamperedError",
+    "ResultsLockedError",
+    "OutputPathError",
+    "ResultsLock",
+    "resolve_output_file",
+    "check_output_folder",
+    "remove_stale_temporaries",
+    "records_sha256",
     "RunIdentity",
     "ResultsFile",
     "file_sha256",
@@ -82,6 +117,21 @@ class ResultsFileError(Exception):
 class ResultsMismatchError(ResultsFileError):
     """The results file was made for another run (route set, scenario, agent, ...).
     The message names the file and every field that differs."""
+
+
+class ResultsTamperedError(ResultsFileError):
+    """The results file's numbers do not follow from its records, or its records checksum
+    does not match: it was edited by hand. The message names the file (and the record)."""
+
+
+class ResultsLockedError(ResultsFileError):
+    """Another run holds the results file's lock. The message names its PID."""
+
+
+class OutputPathError(ValueError):
+    """A path the harness would write is not a place it may write (a directory, a device,
+    a FIFO, /proc, an unwritable folder, ...). The message says what is wrong and the fix,
+    without the path (the caller names the flag and the path)."""
 
 
 @dataclass(frozen=True)
@@ -109,13 +159,16 @@ class RunIdentity:
     agent_fingerprint: str = ""
     """sha256 over the agent config file's bytes and the agent's own fingerprint (its
     resolved settings and weights; ``run.agent_fingerprint``); empty in files written before it."""
+    shard: str = ""
+    """``"K/N"`` for shard K (from 0) of N of a run (``--shard``; ``python -m letfuser_bench.merge``
+    joins the shards), ``""`` for a whole run."""
 
     def to_json(self) -> dict[str, Any]:
         """The identity as a JSON object."""
         return asdict(self)
 
     @classmethod
-    def from_json(cls, data: Mapping[str, Any], *, source: str = "results file") -> "RunIdentity":
+    def from_json(cls, data: Mapping[str, Any], *, source: str = "results file") -> RunIdentity:
         """Parse a stored identity; ResultsFileError naming ``source`` if malformed."""
         if not isinstance(data, Mapping):
             raise ResultsFileError(f"{source}: {META_KEY}.identity is not an object")
@@ -128,7 +181,7 @@ class RunIdentity:
         except TypeError as exc:
             raise ResultsFileError(f"{source}: {META_KEY}.identity is malformed: {exc}") from None
 
-    def differences(self, other: "RunIdentity") -> list[str]:
+    def differences(self, other: RunIdentity) -> list[str]:
         """One ``"field: file has A, this run has B"`` line per differing field
         (``self`` is the file's identity, ``other`` this run's)."""
         out = []
@@ -155,6 +208,222 @@ def file_sha256(path: str | os.PathLike[str]) -> str:
     return digest.hexdigest()
 
 
+SYSTEM_ROOTS: tuple[str, ...] = ("/proc", "/sys", "/dev")
+"""Kernel and device trees the harness never writes under (after following symlinks)."""
+
+_KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+          (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"))
+
+
+def _kind(mode: int) -> str:
+    if stat.S_ISREG(mode):
+        return "a regular file"
+    for test, name in _KINDS:
+        if test(mode):
+            return name
+    return "not a regular file"
+
+
+def _under_system_root(path: Path) -> str | None:
+    for root in SYSTEM_ROOTS:
+        if path == Path(root) or Path(root) in path.parents:
+            return root
+    return None
+
+
+def _check_folder_writable(folder: Path) -> None:
+    """OutputPathError unless ``folder`` (which may not exist yet) could be created and
+    written: its nearest existing ancestor must be a writable directory."""
+    probe = folder
+    while not probe.exists():
+        if probe.is_symlink():  # a dangling link on the way: its target cannot be created here
+            raise OutputPathError(f"{probe} is a dangling symlink; remove it or pass another path")
+        probe = probe.parent
+    if not probe.is_dir():
+        raise OutputPathError(f"{probe} is {_kind(probe.stat().st_mode)}, not a folder; pass a path in a folder")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise OutputPathError(f"the folder {probe} is not writable; pass a path in a folder you can write")
+
+
+def resolve_output_file(path: str | os.PathLike[str]) -> Path:
+    """Where a results file named ``path`` is really written: the path itself, or a
+    symlink's final target (the link is kept), made absolute.
+
+    OutputPathError if it names (or leads to) anything but a regular file or a new path
+    (a directory, device node, FIFO, socket), lies under ``/proc``, ``/sys`` or ``/dev``,
+    or sits in a folder that cannot be created or written. Nothing is created.
+    """
+    given = Path(path)
+    if str(path).endswith(os.sep) or given.name in ("", ".", ".."):
+        raise OutputPathError("names a folder; pass a file path such as results/run.json")
+    try:
+        target = Path(os.path.realpath(given, strict=False))
+    except OSError as exc:  # e.g. a symlink loop
+        raise OutputPathError(f"cannot be resolved ({exc.strerror or exc}); pass another path") from None
+    root = _under_system_root(target)
+    if root is not None:
+        raise OutputPathError(f"lies under {root} (resolved: {target}); pass a path in an ordinary folder")
+    try:
+        info = os.stat(target)
+    except (FileNotFoundError, NotADirectoryError):  # a new path (its folder is checked below)
+        info = None
+    except OSError as exc:
+        raise OutputPathError(f"cannot be inspected ({exc.strerror or exc}); pass another path") from None
+    if info is not None and not stat.S_ISREG(info.st_mode):
+        what = _kind(info.st_mode)
+        raise OutputPathError(f"is {what}, not a results file; pass a file path"
+                              + (" inside it" if stat.S_ISDIR(info.st_mode) else ""))
+    _check_folder_writable(target.parent)
+    return target
+
+
+def check_output_folder(path: str | os.PathLike[str]) -> Path:
+    """Where a folder of outputs named ``path`` (e.g. ``--record DIR``) is written: an
+    existing directory or a new path (symlinks followed), made absolute. OutputPathError
+    if it is a file or another non-directory, lies under ``/proc``, ``/sys`` or ``/dev``,
+    or cannot be created or written. Nothing is created."""
+    try:
+        target = Path(os.path.realpath(Path(path), strict=False))
+    except OSError as exc:
+        raise OutputPathError(f"cannot be resolved ({exc.strerror or exc}); pass another folder") from None
+    root = _under_system_root(target)
+    if root is not None:
+        raise OutputPathError(f"lies under {root} (resolved: {target}); pass an ordinary folder")
+    if target.exists() and not target.is_dir():
+        raise OutputPathError(f"is {_kind(target.stat().st_mode)}, not a folder; pass a folder (new or existing)")
+    _check_folder_writable(target)
+    return target
+
+
+class ResultsLock:
+    """An exclusive ``fcntl.flock`` on ``<results>.lock`` beside a results file, held
+    for a whole run; the lock file holds the owner's PID (for the refusal message).
+
+    ``acquire`` never waits: if another process holds it, :class:`ResultsLockedError`
+    names that PID. ``release`` removes the lock file (before unlocking, so no one can
+    take a lock on a file that is gone; an acquirer that raced with it sees the inode
+    change and retries). A killed run leaves the file but not the lock (the kernel drops
+    it), so the next run takes it. Use as a context manager or call the two methods.
+    """
+
+    def __init__(self, results_path: str | os.PathLike[str]) -> None:
+        target = Path(results_path)
+        self.path = target.with_name(target.name + ".lock")
+        """The lock file: ``<results>.lock``."""
+        self._fd: int | None = None
+
+    @property
+    def held(self) -> bool:
+        """True while this object holds the lock."""
+        return self._fd is not None
+
+    def acquire(self) -> ResultsLock:
+        """Take the lock (at once or never); ResultsLockedError if another run holds it,
+        ResultsFileError if the lock file cannot be made."""
+        if self._fd is not None:
+            return self
+        for _ in range(100):
+            try:
+                fd = os.open(self.path, os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0) | os.O_CLOEXEC, 0o644)
+            except OSError as exc:
+                raise ResultsFileError(f"{self.path}: cannot create the lock file ({exc.strerror or exc}); "
+                                       "pass a results path in a folder you can write") from None
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError as exc:
+                if exc.errno not in (errno.EAGAIN, errno.EACCES, errno.EWOULDBLOCK):
+                    os.close(fd)
+                    raise ResultsFileError(f"{self.path}: cannot lock ({exc.strerror or exc})") from None
+                try:
+                    owner = os.pread(fd, 64, 0).decode("ascii", "replace").strip() or "unknown"
+                finally:
+                    os.close(fd)
+                raise ResultsLockedError(
+                    f"{self.path.with_name(self.path.name[:-len('.lock')])}: another run (PID {owner}) is "
+                    f"writing this results file (it holds {self.path}); wait for it to end or pass "
+                    "another --results path") from None
+            try:
+                same = os.path.samestat(os.fstat(fd), os.stat(self.path, follow_symlinks=False))
+            except FileNotFoundError:
+                same = False
+            if not same:  # the owner removed it between our open and our lock: take the new one
+                os.close(fd)
+                continue
+            os.ftruncate(fd, 0)
+            os.pwrite(fd, f"{os.getpid()}\n".encode("ascii"), 0)
+            self._fd = fd
+            return self
+        raise ResultsFileError(f"{self.path}: the lock file keeps changing; is another run starting?")
+
+    def release(self) -> None:
+        """Remove the lock file and drop the lock (nothing if not held)."""
+        if self._fd is None:
+            return
+        fd, self._fd = self._fd, None
+        try:
+            os.unlink(self.path)
+        except FileNotFoundError:
+            pass
+        finally:
+            os.close(fd)
+
+    def __enter__(self) -> ResultsLock:
+        return self.acquire()
+
+    def __exit__(self, *exc: object) -> None:
+        self.release()
+
+
+def _temporary_pattern(name: str) -> re.Pattern[str]:
+    """The names :func:`atomic_write_json` gives its temporaries for a file called ``name``:
+    ``.<name>.`` + tempfile's 8 random characters + ``.tmp``."""
+    return re.compile(rf"\.{re.escape(name)}\.[a-z0-9_]{{8}}\.tmp")
+
+
+def remove_stale_temporaries(path: str | os.PathLike[str]) -> list[Path]:
+    """Remove the temporaries a killed writer left beside the results file ``path``
+    (regular files named as :func:`atomic_write_json` names them for that file, and no
+    other); returns what was removed. Call only while holding its :class:`ResultsLock`,
+    so no live writer's temporary is taken."""
+    target = Path(path)
+    folder = target.parent
+    pattern = _temporary_pattern(target.name)
+    removed: list[Path] = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for entry in entries:
+        if pattern.fullmatch(entry.name) and entry.is_file(follow_symlinks=False):
+            try:
+                os.unlink(entry.path)
+                removed.append(Path(entry.path))
+            except FileNotFoundError:
+                pass
+    return removed
+
+
+WALL_CLOCK_KEYS: tuple[str, ...] = ("duration_system",)
+"""Record ``meta`` keys left out of :func:`records_sha256`: wall-clock time, which differs
+between two runs of the same inputs (and feeds no score), so the checksum stays a
+function of the run's inputs like the rest of the file."""
+
+
+def records_sha256(records: Sequence[Mapping[str, Any]]) -> str:
+    """sha256 hex digest of the canonical JSON of ``records`` (sorted keys, no spaces,
+    ASCII; floats as Python writes them, which a JSON round trip keeps exactly), each
+    record's :data:`WALL_CLOCK_KEYS` left out of its ``meta``: what
+    ``_letfuser_bench.records_sha256`` stores."""
+    canonical = []
+    for record in records:
+        record = dict(record)
+        if isinstance(record.get("meta"), Mapping):
+            record["meta"] = {k: v for k, v in record["meta"].items() if k not in WALL_CLOCK_KEYS}
+        canonical.append(record)
+    text = json.dumps(canonical, sort_keys=True, separators=(",", ":"), ensure_ascii=True, allow_nan=False)
+    return hashlib.sha256(text.encode("ascii")).hexdigest()
+
+
 def _default_mode() -> int:
     umask = os.umask(0)
     os.umask(umask)
@@ -169,12 +438,22 @@ def atomic_write_json(path: str | os.PathLike[str], data: Any) -> None:
     and fsynced, then renamed over ``path`` with ``os.replace``; the directory
     is fsynced after. On any error the temporary file is removed and ``path``
     is left as it was.
+
+    A symlink at ``path`` is followed (its target is replaced, the link kept);
+    an existing target that is not a regular file (directory, device, FIFO)
+    raises :class:`OutputPathError` and nothing is written.
     """
-    target = Path(path)
+    target = Path(os.path.realpath(path))
     text = json.dumps(data, indent=4, sort_keys=True, allow_nan=False) + "\n"
-    directory = target.parent if str(target.parent) else Path(".")
+    directory = target.parent
     directory.mkdir(parents=True, exist_ok=True)
-    mode = target.stat().st_mode & 0o777 if target.exists() else _default_mode()
+    try:
+        info = os.stat(target)
+    except FileNotFoundError:
+        info = None
+    if info is not None and not stat.S_ISREG(info.st_mode):
+        raise OutputPathError(f"{target} is {_kind(info.st_mode)}, not a regular file: not replaced")
+    mode = info.st_mode & 0o777 if info is not None else _default_mode()
     fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
@@ -201,7 +480,11 @@ def atomic_write_json(path: str | os.PathLike[str], data: Any) -> None:
         os.close(dir_fd)
 
 
-def _empty_results(identity: RunIdentity, total_routes: int) -> dict[str, Any]:
+def _empty_results(identity: RunIdentity, total_routes: int,
+                   run_indices: Sequence[int] | None = None) -> dict[str, Any]:
+    meta: dict[str, Any] = {"format_version": FORMAT_VERSION, "identity": identity.to_json()}
+    if run_indices is not None:
+        meta["run_indices"] = [int(i) for i in run_indices]
     return {
         "_checkpoint": {"global_record": {}, "progress": [0, total_routes], "records": []},
         "entry_status": ENTRY_STARTED,
@@ -209,8 +492,14 @@ def _empty_results(identity: RunIdentity, total_routes: int) -> dict[str, Any]:
         "sensors": [],
         "labels": [],
         "values": [],
-        META_KEY: {"format_version": FORMAT_VERSION, "identity": identity.to_json()},
+        META_KEY: meta,
     }
+
+
+_LANES_PERCENT = re.compile(r"\(([0-9]+(?:\.[0-9]+)?)% of the completed route\)")
+"""The percentage in ``statistics.outside_lanes_message`` (rounded there to 2 decimals)."""
+_LANES_PERCENT_ROUNDING = 0.005
+"""Largest error of that rounded percentage [%]."""
 
 
 def _is_int(value: Any) -> bool:
@@ -230,23 +519,31 @@ class ResultsFile:
         self.resumed = resumed
         """True when :meth:`open` continued an existing file."""
         self._records: dict[int, dict[str, Any]] = {}
+        self.checksum_missing = False
+        """True when :meth:`verify` found a file without ``records_sha256`` (an older
+        version wrote it); its scores were recomputed instead. The next save adds it."""
         self._check_structure()
 
     # ------------------------------------------------------------------ constructors
 
     @classmethod
-    def create(cls, path: str | os.PathLike[str], identity: RunIdentity, total_routes: int) -> "ResultsFile":
+    def create(cls, path: str | os.PathLike[str], identity: RunIdentity, total_routes: int,
+               run_indices: Sequence[int] | None = None) -> ResultsFile:
         """A new, empty results file for ``total_routes`` (routes × repetitions),
-        written now (an existing file at ``path`` is replaced)."""
+        written now (an existing file at ``path`` is replaced). A shard's file also
+        stores ``run_indices``: for each of its record indices, the index that record
+        has in the whole run (what :mod:`letfuser_bench.merge` maps it back to)."""
         if not _is_int(total_routes) or total_routes < 1:
             raise ValueError(f"total_routes must be a positive int, got {total_routes!r}")
+        if run_indices is not None and len(run_indices) != total_routes:
+            raise ValueError(f"run_indices has {len(run_indices)} entries for {total_routes} route runs")
         get_ruleset(identity.ruleset)  # fail early on an unknown rule set
-        results = cls(path, _empty_results(identity, total_routes))
+        results = cls(path, _empty_results(identity, total_routes, run_indices))
         results.save()
         return results
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> "ResultsFile":
+    def load(cls, path: str | os.PathLike[str]) -> ResultsFile:
         """Read an existing results file; ResultsFileError if it is unreadable or malformed."""
         target = Path(path)
         try:
@@ -269,20 +566,23 @@ class ResultsFile:
         total_routes: int,
         *,
         resume: bool,
-    ) -> "ResultsFile":
+        run_indices: Sequence[int] | None = None,
+    ) -> ResultsFile:
         """The results file for this run.
 
         ``resume=False``: a new file (an existing one is replaced, as the
         leaderboard does without ``--resume``). ``resume=True``: continue the
         file at ``path`` if there is one — its records are kept and the run
-        goes on from :meth:`pending_indices` — after checking that it was made
-        for the same run (:class:`ResultsMismatchError` otherwise); with no
+        goes on from :meth:`pending_indices` — after checking that it was not
+        edited (:meth:`verify`, :class:`ResultsTamperedError` otherwise) and that
+        it was made for the same run (:class:`ResultsMismatchError` otherwise); with no
         file there, a new one is made (``resumed`` is then False).
         """
         target = Path(path)
         if not resume or not target.exists():
-            return cls.create(target, identity, total_routes)
+            return cls.create(target, identity, total_routes, run_indices)
         results = cls.load(target)
+        results.verify()
         results._check_same_run(identity, total_routes)
         results.resumed = True
         results.data["entry_status"] = ENTRY_STARTED
@@ -356,6 +656,71 @@ class ResultsFile:
             if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
                 raise ResultsFileError(f"{where}: meta.{key} must be a finite number, got {value!r}")
 
+    def verify(self) -> None:
+        """Refuse a file that was edited by hand (:class:`ResultsTamperedError`).
+
+        1. Every record's RC, IP and DS are recomputed with the file's rule set by
+           ``statistics.build_route_record`` from its status, RC, infractions (an
+           ``outside_route_lanes`` message gives its percentage) and meta: a
+           ``Completed`` record must have RC = 100, IP must be the product of its
+           infraction factors and DS = max(RC × IP, 0). The tolerance covers only the
+           rounding of the lanes percentage in its message (0.005 % per event).
+        2. ``_letfuser_bench.records_sha256`` must equal :func:`records_sha256` of the
+           records as stored. A file without it (written before the checksum existed)
+           passes on step 1 alone; :attr:`checksum_missing` is then True.
+        """
+        ruleset = get_ruleset(self._identity.ruleset)
+        stored = self.data["_checkpoint"]["records"]
+        for position, record in enumerate(stored):
+            where = f"{self.path}: record #{position} (index {record['index']}, {record['route_id']})"
+            expected = self._recomputed_scores(record, ruleset, where)
+            scores = record["scores"]
+            for key, label in (("score_route", "RC"), ("score_penalty", "IP"), ("score_composed", "DS")):
+                value, want, tol = float(scores[key]), expected[key][0], expected[key][1]
+                if not abs(value - want) <= tol:
+                    raise ResultsTamperedError(
+                        f"{where}: {label} ({key}) is {value!r} but its status and infractions give {want!r} "
+                        f"under rule set {ruleset.name}; the file was edited by hand: rerun those routes "
+                        "into a new results file")
+        checksum = self.data[META_KEY].get("records_sha256")
+        self.checksum_missing = checksum is None
+        if checksum is not None and checksum != records_sha256(stored):
+            raise ResultsTamperedError(
+                f"{self.path}: the records do not match the file's checksum ({META_KEY}.records_sha256): the file "
+                "was edited after the run wrote it; restore it, or pass a new results path")
+
+    @staticmethod
+    def _recomputed_scores(record: Mapping[str, Any], ruleset: Any, where: str) -> dict[str, tuple[float, float]]:
+        """``{score key: (value the rules give, tolerance)}`` for one stored record."""
+        events: list[InfractionEvent] = []
+        lanes_events = 0
+        try:
+            for key in INFRACTION_KEYS:
+                for message in record["infractions"].get(key, []):
+                    percentage = None
+                    if key == InfractionType.OUTSIDE_ROUTE_LANES.value:
+                        found = _LANES_PERCENT.search(message) if isinstance(message, str) else None
+                        if found is None:
+                            raise ValueError(f"outside_route_lanes message {message!r} does not give its percentage")
+                        percentage = float(found.group(1))
+                        lanes_events += 1
+                    events.append(InfractionEvent(InfractionType(key), message, percentage))
+            rebuilt = build_route_record(
+                index=int(record["index"]), route_id=str(record["route_id"]), status=str(record["status"]),
+                route_completion=record["scores"]["score_route"], events=events,
+                route_length_m=record["meta"]["route_length"], duration_game_s=record["meta"]["duration_game"],
+                duration_system_s=record["meta"]["duration_system"], ruleset=ruleset)
+        except (ValueError, TypeError) as exc:
+            raise ResultsTamperedError(f"{where}: {exc}; the file was edited by hand or is damaged: rerun those "
+                                       "routes into a new results file") from None
+        ip_tol = 1e-9 + lanes_events * _LANES_PERCENT_ROUNDING / 100.0
+        rc = float(rebuilt["scores"]["score_route"])
+        return {
+            "score_route": (rc, 1e-9),
+            "score_penalty": (float(rebuilt["scores"]["score_penalty"]), ip_tol),
+            "score_composed": (float(rebuilt["scores"]["score_composed"]), 1e-9 * 100.0 + rc * ip_tol),
+        }
+
     def _check_same_run(self, identity: RunIdentity, total_routes: int) -> None:
         diffs = self._identity.differences(identity)
         if self.total_routes != total_routes:
@@ -363,7 +728,8 @@ class ResultsFile:
         if diffs:
             raise ResultsMismatchError(
                 f"{self.path}: cannot resume, the results file was made for a different run "
-                f"({'; '.join(diffs)}); pass a new results path, or drop --resume to overwrite it"
+                f"({'; '.join(diffs)}); pass a new results path, or --overwrite instead of --resume to replace it "
+                f"(shards of one run are joined by python -m letfuser_bench.merge)"
             )
 
     # ------------------------------------------------------------------ views
@@ -372,6 +738,12 @@ class ResultsFile:
     def identity(self) -> RunIdentity:
         """The run identity stored in the file."""
         return self._identity
+
+    @property
+    def run_indices(self) -> list[int] | None:
+        """A shard's map from its record indices to the whole run's (None: a whole run)."""
+        stored = self.data[META_KEY].get("run_indices")
+        return None if stored is None else [int(i) for i in stored]
 
     @property
     def total_routes(self) -> int:
@@ -486,7 +858,9 @@ class ResultsFile:
         self.data["values"] = values
 
     def save(self) -> None:
-        """Write the file atomically (:func:`atomic_write_json`)."""
+        """Write the file atomically (:func:`atomic_write_json`), with the records'
+        checksum (:func:`records_sha256`) in ``_letfuser_bench.records_sha256``."""
+        self.data[META_KEY]["records_sha256"] = records_sha256(self.data["_checkpoint"]["records"])
         atomic_write_json(self.path, self.data)
 
     def render(self) -> str:

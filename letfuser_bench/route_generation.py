@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from envs.world.network import SIGNAL
-from envs.world.town import TRAIN_TOWNS, Town, make_town
+from letfuser_bench.envs.world.network import SIGNAL
+from letfuser_bench.envs.world.town import TRAIN_TOWNS, Town, make_town
 from letfuser_bench.routes import RouteDefinition, plan, write_route_file
 from letfuser_bench.scoring.statistics import STATUS_COMPLETED
 
@@ -54,7 +54,8 @@ SETS: list[RouteSetSpec] = [
      for i, t in enumerate(TRAIN_TOWNS)]
 
 
-def _walk(town: Town, rng: np.random.Generator, spec: RouteSetSpec, want_highway: bool) -> list[tuple[int, float, float]] | None:
+def _walk(town: Town, rng: np.random.Generator, spec: RouteSetSpec,
+          want_highway: bool) -> list[tuple[int, float, float]] | None:
     """A random walk over lane successors: [(lane, s_from, s_to)]."""
     L = town.lanes
     g = town.graph
@@ -161,11 +162,10 @@ def expert_status(route: tuple, slot: int) -> tuple[int, str, float]:
     """Run the expert in 1WN on ``route`` as route number ``slot`` of its file (the harness's
     default seed 0, so the same run as ``python -m letfuser_bench.run --agent expert``).
     Returns (slot, status, route completion [%])."""
-    from agents.expert import ExpertAgent
-    from letfuser_bench.evaluator import RouteJob, run_route
-
     import tempfile
 
+    from letfuser_bench.agents.expert import ExpertAgent
+    from letfuser_bench.evaluator import RouteJob, run_route
     from letfuser_bench.routes import parse_route_file
 
     with tempfile.TemporaryDirectory() as tmp:  # through the XML, so the run sees the written digits
@@ -227,7 +227,8 @@ def write_verification(out: Path, file: str, results: dict[int, tuple[str, float
     rec_path = out / VERIFIED_FILE
     data = json.loads(rec_path.read_text()) if rec_path.exists() else {}
     data[file] = {"sha256": file_digest(out / file), "agent": "expert", "scenario": "1WN", "seed": 0,
-                  "routes": {str(k): {"status": st, "route_completion": round(rc, 2)} for k, (st, rc) in results.items()}}
+                  "routes": {str(k): {"status": st, "route_completion": round(rc, 2)}
+                             for k, (st, rc) in results.items()}}
     tmp = rec_path.with_suffix(".json.tmp")
     tmp.write_text(json.dumps(dict(sorted(data.items())), indent=1) + "\n")
     os.replace(tmp, rec_path)

@@ -14,28 +14,34 @@ The leaderboard 1.0 layout, with scenario triggers inside each route in the
     </routes>
 
 Every problem raises :class:`RouteFileError` naming the file, the route id
-and the fix. Documents with a DTD or entity declarations are refused before
-parsing, so hostile XML cannot expand entities.
+and the fix. Files are parsed with ``defusedxml`` (``forbid_dtd=True``): a
+document with a DTD, entity declarations or external references is refused in
+whatever encoding it is written (UTF-8, UTF-16, ...), so hostile XML cannot
+expand entities. Two consecutive keypoints closer than :data:`MIN_KEYPOINT_GAP`
+are refused at parse time (the planner cannot join a point to itself).
 """
 from __future__ import annotations
 
 import re
-import xml.etree.ElementTree as ET
+import xml.etree.ElementTree as ET  # writing only: every parse goes through defusedxml
 from dataclasses import dataclass
 from pathlib import Path
 
+import defusedxml
+import defusedxml.ElementTree as SafeET
 import numpy as np
 
-from envs.scenarios.base import ScenarioEvent, canonical_event_type
-from envs.world.routing import DenseRoute, RoutingError, downsample_indices, plan_route
-from envs.world.town import TOWN_NAMES, make_town
-from routes import ROUTES_DIR
+from letfuser_bench.envs.scenarios.base import ScenarioEvent, canonical_event_type
+from letfuser_bench.envs.world.routing import DenseRoute, RoutingError, downsample_indices, plan_route
+from letfuser_bench.envs.world.town import TOWN_NAMES, make_town
+from letfuser_bench.route_sets import ROUTES_DIR
 
 __all__ = ["RouteFileError", "RouteDefinition", "PlannedRoute", "ROUTE_SETS", "resolve_route_file",
-           "parse_route_file", "plan", "load_route_set", "write_route_file", "TRIGGER_SNAP"]
+           "parse_route_file", "plan", "load_route_set", "write_route_file", "TRIGGER_SNAP", "MIN_KEYPOINT_GAP"]
 
 ROUTE_SETS: dict[str, str] = {"short": "town05_short.xml", "long": "town05_long.xml", "smoke": "smoke.xml"}
 TRIGGER_SNAP = 6.0  #: a trigger point must lie this close to the route [m]
+MIN_KEYPOINT_GAP = 0.1  #: two consecutive keypoints must lie at least this far apart [m]
 _MAX_BYTES = 20 * 1024 * 1024
 
 
@@ -106,6 +112,18 @@ def _float(el: ET.Element, key: str, where: str, required: bool = True) -> float
     return x
 
 
+def _check_keypoint_gaps(pts: np.ndarray, where: str) -> None:
+    """RouteFileError naming the keypoint if two consecutive keypoints ``pts`` (K, 2) [m]
+    lie closer than :data:`MIN_KEYPOINT_GAP` (the planner cannot join a point to itself)."""
+    gaps = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    close = np.flatnonzero(gaps < MIN_KEYPOINT_GAP)
+    if close.size:
+        k = int(close[0])
+        raise RouteFileError(
+            f"{where}: keypoint {k + 1} ({pts[k + 1, 0]:.3f}, {pts[k + 1, 1]:.3f}) coincides with keypoint {k} "
+            f"(they are {gaps[k]:.3f} m apart, less than {MIN_KEYPOINT_GAP:g} m): remove one of them")
+
+
 def parse_route_file(path: str | Path) -> list[RouteDefinition]:
     """Parse and check the structure of a route file (not yet the lanes)."""
     path = Path(path)
@@ -115,12 +133,15 @@ def parse_route_file(path: str | Path) -> list[RouteDefinition]:
         raise RouteFileError(f"{path}: cannot read the route file ({e.strerror})") from None
     if len(raw) > _MAX_BYTES:
         raise RouteFileError(f"{path}: larger than {_MAX_BYTES // (1024 * 1024)} MB; is this a route file?")
-    if re.search(rb"<!DOCTYPE|<!ENTITY", raw, re.IGNORECASE):
-        raise RouteFileError(f"{path}: DTDs and entity declarations are not allowed in route files; remove them")
     try:
-        root = ET.fromstring(raw)
+        root = SafeET.fromstring(raw, forbid_dtd=True, forbid_entities=True, forbid_external=True)
+    except defusedxml.DefusedXmlException as e:
+        raise RouteFileError(f"{path}: DTDs, entity declarations and external references are not allowed "
+                             f"in route files ({type(e).__name__}); remove them") from None
     except ET.ParseError as e:
         raise RouteFileError(f"{path}: malformed XML ({e}); fix the file") from None
+    except ValueError as e:  # expat: e.g. a UTF-16 document without its byte-order mark
+        raise RouteFileError(f"{path}: cannot decode the XML ({e}); save it as UTF-8") from None
     if root.tag != "routes":
         raise RouteFileError(f"{path}: the root element must be <routes>, found <{root.tag}>")
     out: list[RouteDefinition] = []
@@ -140,6 +161,7 @@ def parse_route_file(path: str | Path) -> list[RouteDefinition]:
         if len(wps) < 2:
             raise RouteFileError(f"{where}: a route needs at least 2 <waypoint> elements, found {len(wps)}")
         pts = np.array([[_float(w, "x", where), _float(w, "y", where)] for w in wps])
+        _check_keypoint_gaps(pts, where)
         yaw = _float(wps[0], "yaw", where, required=False)
         scen = []
         sc_root = el.find("scenarios")
@@ -172,8 +194,8 @@ def plan(defn: RouteDefinition, source: str | Path = "") -> PlannedRoute:
         d = np.linalg.norm(dense.points - np.array([x, y]), axis=1)
         k = int(np.argmin(d))
         if d[k] > TRIGGER_SNAP:
-            raise RouteFileError(f"{where}: scenario {name!r} trigger ({x:.1f}, {y:.1f}) is {d[k]:.1f} m from the route "
-                                 f"(more than {TRIGGER_SNAP:.0f} m): move it onto the route")
+            raise RouteFileError(f"{where}: scenario {name!r} trigger ({x:.1f}, {y:.1f}) is {d[k]:.1f} m "
+                                 f"from the route (more than {TRIGGER_SNAP:.0f} m): move it onto the route")
         events.append(ScenarioEvent(stype, k, name))
     return PlannedRoute(defn, dense, tuple(sorted(events, key=lambda e: e.trigger)))
 
@@ -184,7 +206,8 @@ def load_route_set(routes: str) -> tuple[Path, list[PlannedRoute]]:
     return path, [plan(d, path) for d in parse_route_file(path)]
 
 
-def write_route_file(path: str | Path, routes: list[tuple[str, str, np.ndarray, float, list[tuple[str, str, np.ndarray]]]]) -> None:
+def write_route_file(path: str | Path,
+                     routes: list[tuple[str, str, np.ndarray, float, list[tuple[str, str, np.ndarray]]]]) -> None:
     """Write routes [(id, town, keypoints, first yaw [rad], [(name, type, xy)])] in the shipped layout."""
     root = ET.Element("routes")
     for rid, town, pts, yaw, scen in routes:

@@ -14,7 +14,12 @@ What is checked (message names the sensor and the field):
   the vehicle origin;
 * cameras have integer ``width`` and ``height`` [px] > 0 and ``fov`` [deg] in (0, 180);
 * counts: at most 4 cameras, 1 lidar, 1 gnss, 1 imu, 1 speedometer;
-* the agent's ``track`` (if given) is ``Track.SENSORS``.
+* the agent's ``track`` (if given) is ``Track.SENSORS``;
+* what the simulator can render: every sensor also passes the environment's own
+  spec parser (:func:`letfuser_bench.envs.sensors.specs.parse_sensor_specs`: camera
+  resolution at most 4096 px a side, lidar channels, range, points per second,
+  rotation and field of view within its bounds), so a sensor the simulator would
+  refuse is "invalid sensors" here and never a simulator crash.
 
 Deviations from leaderboard 1.0, on purpose:
 
@@ -147,7 +152,7 @@ def validate_sensors(
     The copies fill the optional mount fields the leaderboard does not need
     (a speedometer's mount, a gnss's rotation) with 0.0 and keep every other
     key as given. ``agent_track`` is the agent's ``track`` attribute
-    (``agents.base.Track``); anything but ``SENSORS`` is rejected, as this
+    (``letfuser_bench.agents.base.Track``); anything but ``SENSORS`` is rejected, as this
     benchmark has no MAP track. Raises :class:`InvalidSensorsError`.
     """
     limits = get_sensor_limits(track)
@@ -235,7 +240,18 @@ def validate_sensors(
             raise InvalidSensorsError(
                 f"too many {stype}: {len(ids)} requested ({', '.join(ids)}); at most {cap} allowed"
             )
+    _check_renderable(validated)
     return validated
+
+
+def _check_renderable(sensors: Sequence[Mapping[str, Any]]) -> None:
+    """InvalidSensorsError if the simulator's spec parser refuses a sensor (size, channels, rates)."""
+    from letfuser_bench.envs.sensors.specs import SensorSpecError, parse_sensor_specs
+
+    try:
+        parse_sensor_specs(sensors)
+    except SensorSpecError as exc:
+        raise InvalidSensorsError(f"the simulator cannot provide it: {exc}") from None
 
 
 def _unit(key: str) -> str:

@@ -1,7 +1,8 @@
-"""Route files shipped with LeTFuser bench (data, not code).
+"""Route files shipped with LeTFuser bench (data, not code), installed as ``letfuser_bench.route_sets``.
 
-`ROUTES_DIR` is the folder holding the XML route sets; `route_file(name)` maps a
-short name such as ``"short"`` to its file.
+`ROUTES_DIR` is the folder holding the XML route sets and ``verified.json``;
+:func:`letfuser_bench.routes.resolve_route_file` maps a short name such as
+``"short"`` to its file.
 """
 from __future__ import annotations
 

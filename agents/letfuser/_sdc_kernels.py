@@ -3,7 +3,7 @@ takes the per-pixel class (argmax over the scores, or given labels) and sets
 the SDC cells. Single-threaded on purpose: no second thread pool beside
 torch's, and safe in forked workers.
 
-They compute exactly what :class:`agents.letfuser.sdc.SemanticDepthCloud`'s
+They compute exactly what :class:`letfuser_bench.agents.letfuser.sdc.SemanticDepthCloud`'s
 torch path computes (float32 arithmetic, round-half-to-even, first maximum on
 ties); tests check the two agree. Importing this module needs numba.
 """
@@ -43,8 +43,8 @@ def sdc_from_labels(
     for bh in range(n_b * n_h):
         b = bh // n_h
         r = bh - b * n_h
-        _scatter_row(depth[b, r], labels[b, r], b, np.float32(n_h - 1), lateral, half_wide, col_scale, row_scale, col_max,
-                     crop_w, base, table, out)
+        _scatter_row(depth[b, r], labels[b, r], b, np.float32(n_h - 1), lateral, half_wide, col_scale, row_scale,
+                     col_max, crop_w, base, table, out)
 
 
 @njit(cache=True, nogil=True)

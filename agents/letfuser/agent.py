@@ -10,17 +10,14 @@ Config file (JSON)::
       "seed": 0,                       # random init seed
       "control_mode": "one_of",        # one_of | both_must | pid_only | mlp_only
       "controller": {},                # ControllerConfig overrides
-      "creep": null,                   # null: off (the paper); {} or CreepConfig overrides: on
-      "red_light_stop": null,          # null: off (the paper); p in (0, 1): brake while red_light >= p
-      "lamp_stop": null,               # null: off (the paper); {"weights": FILE, "threshold": p}: brake
-                                       # while the lamp detector's red-light probability >= p; an optional
-                                       # "max_wait_s": s stops obeying it after s [s] standing still
       "num_threads": null,             # torch intra-op threads (null: the harness's 1, evaluator.AGENT_TORCH_THREADS)
       "tune_allocator": true           # keep freed memory in the process (faster on CPU)
     }
 
-Problems with the file raise :class:`AgentConfigError`; problems with the
-weights :class:`agents.letfuser.weights.WeightsError`; both name the file.
+Problems with the file raise :class:`AgentConfigError` (also for the keys of retired
+trials, :data:`RETIRED_KEYS`); problems with the weights
+:class:`letfuser_bench.agents.letfuser.weights.WeightsError` (a missing file names how to
+train one); both name the file.
 """
 from __future__ import annotations
 
@@ -34,17 +31,16 @@ from typing import Any
 import numpy as np
 import torch
 
-from agents.base import AgentInputError, AutonomousAgent, RoadOption, Track, Transform, VehicleControl
+from letfuser_bench.agents.base import AgentInputError, AutonomousAgent, RoadOption, Track, Transform, VehicleControl
+from letfuser_bench.envs.world.commands import command_index
 
 from .config import named_config
 from .controller import CONTROL_MODES, ControlDecision, ControllerConfig, LeTFuserController
-from .creep import CreepConfig, StuckCreeper, front_obstacle, nearest_road_depth
-from .lamp_detector import LampDetector, load_lamp_detector
 from .model import LeTFuser
-from .planner import RoutePlanner, command_index, gps_to_metres, target_to_local
+from .planner import RoutePlanner, gps_to_metres, target_to_local
 from .runtime import tune_cpu_allocator
 from .sensors import DEFAULT_RIG, depth_strip, letfuser_sensors, rgb_strip
-from .weights import WeightsError, load_weights
+from .weights import WeightsError, load_weights, training_hint
 
 
 def get_entry_point() -> str:
@@ -63,48 +59,101 @@ class AgentConfigError(AgentInputError):
 
 _KEYS = {
     "model", "model_options", "weights", "allow_random_init", "seed", "control_mode", "controller",
-    "num_threads", "tune_allocator", "creep", "red_light_stop", "lamp_stop",
+    "num_threads", "tune_allocator",
 }
-_LAMP_KEYS = {"weights", "threshold"}
-_LAMP_OPTIONAL = {"max_wait_s"}
-STILL_SPEED = 0.1
-"""[m/s] below which the car counts as standing for ``"lamp_stop"``'s ``max_wait_s``."""
+RETIRED_KEYS: dict[str, str] = {
+    "creep": "the stuck creeper (commit c4a91fd)",
+    "red_light_stop": "the brake on the red-light head (commit aaeb440)",
+    "lamp_stop": "the lamp detector's brake (commit 6458fb3)",
+}
+"""Config keys of opt-in trials that were not shipped and are no longer in the agent (see
+docs/experiments.md); a config that sets one is refused with its name."""
+_FINGERPRINT_LEGACY = {"creep": None, "red_light_stop": None}
+"""Settings the fingerprint hashed, as null, before the trials were retired: kept in the hash so
+that a results file written then still resumes with the same agent."""
 
 
 DEFAULT_CONFIG = Path(__file__).resolve().parent / "configs" / "lite.json"
 """The shipped agent: ``lite`` with the weights trained by this project (see weights/MODEL_CARD.md)."""
 
 
+MAX_CONFIG_BYTES = 1 << 20
+"""Largest agent config file read [bytes]: a config is a few hundred bytes; a device such as
+``/dev/zero`` would otherwise be read until memory runs out."""
+MAX_THREADS = 256
+"""Largest ``"num_threads"`` accepted."""
+_SEED_LIMIT = 2 ** 63
+"""``"seed"`` must lie in [0, 2**63) (torch.manual_seed's range)."""
+
+
+def _read_config(p: Path) -> Any:
+    """The JSON of a regular file of at most :data:`MAX_CONFIG_BYTES`."""
+    try:
+        if not p.is_file():
+            raise AgentConfigError(str(p), "not found" if not p.exists() else "not a regular file")
+        with open(p, "rb") as fd:
+            raw = fd.read(MAX_CONFIG_BYTES + 1)
+    except OSError as exc:
+        raise AgentConfigError(str(p), f"not readable ({exc.strerror or exc})") from None
+    if len(raw) > MAX_CONFIG_BYTES:
+        raise AgentConfigError(str(p), f"larger than {MAX_CONFIG_BYTES} bytes; a config is a small JSON object")
+    try:
+        return json.loads(raw.decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise AgentConfigError(str(p), f"not readable JSON ({exc})") from None
+
+
+def _check_types(p: Path, s: dict[str, Any]) -> None:
+    """Each setting's type and range, named with the key (AgentConfigError)."""
+    def bad(key: str, want: str) -> AgentConfigError:
+        return AgentConfigError(str(p), f'"{key}" must be {want}, not {s[key]!r}')
+
+    def is_int(v: Any) -> bool:
+        return isinstance(v, int) and not isinstance(v, bool)
+
+    if not isinstance(s["model"], str):
+        raise bad("model", 'a model name ("lite" or "paper")')
+    for key in ("model_options", "controller"):
+        if not isinstance(s[key], dict):
+            raise bad(key, "a JSON object")
+    if s["weights"] is not None and (not isinstance(s["weights"], str) or not s["weights"]):
+        raise bad("weights", "a file path or null")
+    for key in ("allow_random_init", "tune_allocator"):
+        if not isinstance(s[key], bool):
+            raise bad(key, "true or false")
+    if not (is_int(s["seed"]) and 0 <= s["seed"] < _SEED_LIMIT):
+        raise bad("seed", "an integer from 0 to 2**63 - 1")
+    if s["num_threads"] is not None and not (is_int(s["num_threads"]) and 1 <= s["num_threads"] <= MAX_THREADS):
+        raise bad("num_threads", f"null or an integer from 1 to {MAX_THREADS}")
+    if s["control_mode"] not in CONTROL_MODES:
+        raise AgentConfigError(str(p), f"control_mode {s['control_mode']!r} not in {list(CONTROL_MODES)}")
+
+
 def load_agent_settings(path: str | Path) -> dict[str, Any]:
     """Read and check the agent config file (``""``: :data:`DEFAULT_CONFIG`); returns the
-    settings with defaults filled."""
+    settings with defaults filled. Every value is checked here (type, range), so a bad
+    config is one AgentConfigError before the first route, not a failed setup per route."""
     p = Path(path) if str(path) else DEFAULT_CONFIG
-    try:
-        data = json.loads(p.read_text())
-    except FileNotFoundError:
-        raise AgentConfigError(str(p), "not found") from None
-    except (OSError, json.JSONDecodeError) as exc:
-        raise AgentConfigError(str(p), f"not readable JSON ({exc})") from None
+    data = _read_config(p)
     if not isinstance(data, dict):
         raise AgentConfigError(str(p), "must hold a JSON object")
+    retired = sorted(set(data) & set(RETIRED_KEYS))
+    if retired:
+        raise AgentConfigError(str(p), f'"{retired[0]}" was {RETIRED_KEYS[retired[0]]}, a trial that was not '
+                                       f"shipped and is no longer in the agent; remove the key")
     unknown = sorted(set(data) - _KEYS)
     if unknown:
         raise AgentConfigError(str(p), f"unknown keys {unknown}; known: {sorted(_KEYS)}")
     settings = {
         "model": "lite", "model_options": {}, "weights": None, "allow_random_init": False, "seed": 0,
         "control_mode": "one_of", "controller": {}, "num_threads": None, "tune_allocator": True,
-        "creep": None, "red_light_stop": None, "lamp_stop": None,
     }
     settings.update(data)
-    stop = settings["red_light_stop"]
-    if stop is not None and (isinstance(stop, bool) or not isinstance(stop, (int, float)) or not 0.0 < stop < 1.0):
-        raise AgentConfigError(str(p), f'"red_light_stop" {stop!r}: give null (off, the paper) or a probability '
-                                       f'in (0, 1) of the red-light head above which the car brakes')
-    lamp = settings["lamp_stop"]
-    if lamp is not None:
-        settings["lamp_stop"] = _lamp_stop_settings(p, lamp)
-    if settings["control_mode"] not in CONTROL_MODES:
-        raise AgentConfigError(str(p), f"control_mode {settings['control_mode']!r} not in {list(CONTROL_MODES)}")
+    _check_types(p, settings)
+    try:
+        controller_config(settings["controller"])
+    except (TypeError, ValueError) as exc:
+        raise AgentConfigError(str(p), f'"controller": {exc}') from None
     if settings["weights"] is None and not settings["allow_random_init"]:
         raise AgentConfigError(
             str(p), '"weights" is null: give a weights file, or set "allow_random_init": true (tests only)'
@@ -115,25 +164,14 @@ def load_agent_settings(path: str | Path) -> dict[str, Any]:
     return settings
 
 
-def _lamp_stop_settings(path: Path, lamp: Any) -> dict[str, Any]:
-    """``"lamp_stop"`` checked, its weights path resolved against the config's folder."""
-    if not isinstance(lamp, dict) or not _LAMP_KEYS <= set(lamp) <= _LAMP_KEYS | _LAMP_OPTIONAL:
-        raise AgentConfigError(str(path), f'"lamp_stop" {lamp!r}: give null (off, the paper) or '
-                                          f'{{"weights": "FILE.safetensors", "threshold": p}} with p in (0, 1), '
-                                          f'optionally with "max_wait_s": s > 0')
-    t = lamp["threshold"]
-    if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0.0 < t < 1.0:
-        raise AgentConfigError(str(path), f'"lamp_stop" threshold {t!r}: give a probability in (0, 1)')
-    if not isinstance(lamp["weights"], str) or not lamp["weights"]:
-        raise AgentConfigError(str(path), f'"lamp_stop" weights {lamp["weights"]!r}: give the path of a '
-                                          f'lamp-detector file (python -m letfuser_bench.train_lamps)')
-    wait = lamp.get("max_wait_s")
-    if wait is not None and (isinstance(wait, bool) or not isinstance(wait, (int, float)) or not wait > 0):
-        raise AgentConfigError(str(path), f'"lamp_stop" max_wait_s {wait!r}: give null (obey it however long) or '
-                                          f'seconds > 0, e.g. 70 (longer than any red light)')
-    w = Path(lamp["weights"])
-    return {"weights": os.path.normpath(w if w.is_absolute() else (path.parent / w)), "threshold": float(t),
-            "max_wait_s": None if wait is None else float(wait)}
+def controller_config(overrides: dict[str, Any]) -> ControllerConfig:
+    """:class:`ControllerConfig` with ``overrides`` (lists become tuples); ValueError names an
+    unknown key, TypeError or ValueError a bad value."""
+    known = {f.name for f in fields(ControllerConfig)}
+    if set(overrides) - known:
+        raise ValueError(f"unknown controller keys {sorted(set(overrides) - known)}")
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in overrides.items()}
+    return replace(ControllerConfig(), **values)
 
 
 def _file_digest(path: str) -> str:
@@ -151,15 +189,8 @@ class LeTFuserAgent(AutonomousAgent):
     After :meth:`set_global_plan`, each :meth:`run_step` builds the 160×768
     strip, finds the target point and command from the route, runs the
     network under ``torch.inference_mode()`` and combines its PID and MLP
-    controls (``control_mode``). With ``"creep"`` set, a :class:`StuckCreeper`
-    may override that control (``creeping`` is then true). With ``"red_light_stop"``
-    p set, a red-light probability ≥ p from the network's head brakes fully
-    (``red_light_stopped`` is then true; the paper's controller ignores the head), over
-    the creep too. With ``"lamp_stop"`` set, the lamp detector's red-light probability
-    (``lamp_red_light``) at or above its threshold brakes the same way (``lamp_stopped``),
-    unless the car has stood still for more than its ``max_wait_s`` (a false alarm: no red
-    lasts that long), until it moves again.
-    ``last_decision`` keeps the controller's own decision either way.
+    controls (``control_mode``): that combination is the control, with no override.
+    ``last_decision`` keeps the controller's decision (its PID and MLP parts).
     """
 
     def setup(self, path_to_conf_file: str) -> None:
@@ -181,47 +212,16 @@ class LeTFuserAgent(AutonomousAgent):
                 f"not {s['control_mode']!r}"
             )
         if s["weights"] is not None and not Path(s["weights"]).is_file():
-            raise WeightsError(s["weights"], "not found")  # before building a large model for nothing
+            # before building a large model for nothing
+            raise WeightsError(s["weights"], "not found", training_hint(str(s["model"])))
         with torch.random.fork_rng():
             torch.manual_seed(int(s["seed"]))
             self.model = LeTFuser(model_cfg)
         if s["weights"] is not None:
             load_weights(self.model, s["weights"])
         self.model.eval()
-        try:
-            known = {f.name for f in fields(ControllerConfig)}
-            overrides = dict(s["controller"])
-            if set(overrides) - known:
-                raise ValueError(f"unknown controller keys {sorted(set(overrides) - known)}")
-            ctrl_cfg = replace(ControllerConfig(), **overrides)
-        except (TypeError, ValueError) as exc:
-            raise AgentConfigError(self.config_path, str(exc)) from None
-        self.controller = LeTFuserController(s["control_mode"], ctrl_cfg)
+        self.controller = LeTFuserController(s["control_mode"], controller_config(s["controller"]))
         self.rig = DEFAULT_RIG
-        self.creeper: StuckCreeper | None = None
-        if s["creep"] is not None:
-            try:
-                if not isinstance(s["creep"], dict):
-                    raise ValueError('"creep" must be null (off) or an object of creep settings')
-                known = {f.name for f in fields(CreepConfig)}
-                if set(s["creep"]) - known:
-                    raise ValueError(f"unknown creep keys {sorted(set(s['creep']) - known)}; known: {sorted(known)}")
-                creep = CreepConfig(**s["creep"])
-                road = nearest_road_depth(self.rig)
-                if creep.clear_distance >= road:
-                    raise ValueError(f"creep clear_distance {creep.clear_distance} must be below {road:.2f} m, "
-                                     "where the front camera starts to see the road")
-                self.creeper = StuckCreeper(creep)
-            except (TypeError, ValueError) as exc:
-                raise AgentConfigError(self.config_path, str(exc)) from None
-        self.lamp_detector: LampDetector | None = None
-        if s["lamp_stop"] is not None:
-            self.lamp_detector, _ = load_lamp_detector(s["lamp_stop"]["weights"])
-        self.creeping = False
-        self.red_light_stopped = False
-        self.lamp_stopped = False
-        self.lamp_red_light: float | None = None
-        self._standing_since: float | None = None
         self._planner: RoutePlanner | None = None
         self.step = -1
         self.last_decision: ControlDecision | None = None
@@ -240,10 +240,6 @@ class LeTFuserAgent(AutonomousAgent):
         super().set_global_plan(global_plan_gps, global_plan_world_coord)
         self._planner = RoutePlanner(min_distance=4.0, max_distance=50.0)
         self._planner.set_route(global_plan_gps)
-        self.creeping = False
-        self._standing_since = None
-        if self.creeper is not None:
-            self.creeper.reset()
 
     def route_target(self, gps: Any, compass: float) -> tuple[np.ndarray, RoadOption]:
         """Target point (ego frame: x right, y = −forward) [m] and command for this tick."""
@@ -281,43 +277,16 @@ class LeTFuserAgent(AutonomousAgent):
             float(out["steer"][0]), float(out["throttle"][0]), float(out["brake"][0]),
         )
         self.last_decision = decision
-        steer, throttle, brake = decision.steer, decision.throttle, decision.brake
-        if self.creeper is not None:
-            c = self.creeper.config
-            blocked = front_obstacle(inputs[1][0, 0].numpy(), self.rig, c.clear_distance, c.half_width)
-            self.creeping = self.creeper.update(float(timestamp), speed, blocked)
-            if self.creeping:
-                steer, throttle, brake = decision.pid_steer, c.throttle, 0.0
-        stop = self.settings["red_light_stop"]
-        self.red_light_stopped = stop is not None and float(out["red_light"][0]) >= stop
-        if self.red_light_stopped:
-            throttle, brake = 0.0, 1.0
-        if self.lamp_detector is not None:
-            with torch.inference_mode():
-                self.lamp_red_light = float(self.lamp_detector(inputs[0])["red_light"][0])
-            lamp = self.settings["lamp_stop"]
-            if speed >= STILL_SPEED:
-                self._standing_since = None
-            elif self._standing_since is None:
-                self._standing_since = float(timestamp)
-            waited = 0.0 if self._standing_since is None else float(timestamp) - self._standing_since
-            self.lamp_stopped = self.lamp_red_light >= lamp["threshold"] and not (
-                lamp["max_wait_s"] is not None and waited > lamp["max_wait_s"])
-            if self.lamp_stopped:
-                throttle, brake = 0.0, 1.0
-        return VehicleControl(steer=steer, throttle=throttle, brake=brake)
+        return VehicleControl(steer=decision.steer, throttle=decision.throttle, brake=decision.brake)
 
     def fingerprint(self) -> str:
         """sha256 of the resolved settings (defaults filled in), with the weights files' paths
         replaced by the sha256 of their bytes: two agents with the same fingerprint drive
-        the same network with the same rules, wherever their files lie."""
-        settings = dict(self.settings)
+        the same network with the same rules, wherever their files lie (the hash also holds
+        :data:`_FINGERPRINT_LEGACY`, so it is the one results files written before hold)."""
+        settings = {**_FINGERPRINT_LEGACY, **self.settings}
         if settings["weights"] is not None:
             settings["weights"] = _file_digest(settings["weights"])
-        if settings["lamp_stop"] is None:
-            del settings["lamp_stop"]  # so that results written before the setting existed still resume
-        else:
-            settings["lamp_stop"] = {**settings["lamp_stop"], "weights": _file_digest(settings["lamp_stop"]["weights"])}
         return hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()
 
     def destroy(self) -> None:

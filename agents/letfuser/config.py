@@ -5,8 +5,8 @@ Every size in the network is named here, so that a config fully determines the
 parameter tensors; :func:`config_to_dict` / :func:`config_from_dict` give the
 JSON form that travels beside a weights file.
 
-Reference: ``letfuser.md`` (the authoritative description of the code
-``pagand/e2etransfuser``, branch ``cvpr-w``, ``x13/model.py``).
+Reference: the authors' code, ``pagand/e2etransfuser``, branch ``cvpr-w``,
+``x13/model.py`` and ``x13/config.py``.
 """
 from __future__ import annotations
 
@@ -14,17 +14,19 @@ import math
 from dataclasses import dataclass, field, fields, is_dataclass, replace
 from typing import Any, Literal
 
-N_CLASSES = 23
-"""Semantic classes (CARLA 0.9.10 tags), the depth of the segmentation and SDC maps."""
+from letfuser_bench.envs.sensors.letfuser_rig import DEFAULT_RIG
+from letfuser_bench.envs.world.commands import N_COMMANDS
+from letfuser_bench.envs.world.semantics import N_CLASSES
 
-IMAGE_HEIGHT = 160
-"""Height of the camera strip [px]."""
+# N_CLASSES: semantic classes (CARLA 0.9.10 tags), the depth of the segmentation and SDC maps.
+# N_COMMANDS: navigation commands one-hot encoded (``RoadOption.value - 1``).
+# Both are shared types of the environment and have their one home there.
 
-IMAGE_WIDTH = 768
+IMAGE_HEIGHT: int = DEFAULT_RIG.height
+"""Height of the camera strip [px] (the rig's, :data:`letfuser_bench.envs.sensors.letfuser_rig.DEFAULT_RIG`)."""
+
+IMAGE_WIDTH: int = DEFAULT_RIG.strip_width
 """Width of the camera strip [px]: left 224 | front 320 | right 224."""
-
-N_COMMANDS = 6
-"""Navigation commands one-hot encoded (``RoadOption.value - 1``)."""
 
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
 IMAGENET_STD = (0.229, 0.224, 0.225)
@@ -175,9 +177,9 @@ class SDCConfig:
     side_rotation_deg: float = 65.0
     two_step_rotation: bool = False
     side_maps: bool = True
-    camera_width: int = 320
-    camera_fov_deg: float = 60.0
-    side_crop_width: int = 224
+    camera_width: int = DEFAULT_RIG.width
+    camera_fov_deg: float = DEFAULT_RIG.fov
+    side_crop_width: int = DEFAULT_RIG.side_keep
 
     @property
     def focal_length(self) -> float:
@@ -187,7 +189,7 @@ class SDCConfig:
         return self.camera_width / (2.0 * math.tan(math.radians(self.camera_fov_deg) / 2.0))
 
     @classmethod
-    def as_coded(cls, **overrides: Any) -> "SDCConfig":
+    def as_coded(cls, **overrides: Any) -> SDCConfig:
         """The published code's SDC: fx = 160, crop-centre principal point, two-step rotation."""
         base = dict(fx=160.0, principal_point="crop_centre", two_step_rotation=True)
         base.update(overrides)

@@ -11,7 +11,12 @@ from typing import Any, Literal
 
 import numpy as np
 
-from agents.pid import PIDController
+from letfuser_bench.agents.pid import PIDController
+
+
+def _finite(value: Any) -> bool:
+    """True for an int or float (not a bool) that is finite."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
 ControlMode = Literal["one_of", "both_must", "pid_only", "mlp_only"]
@@ -49,29 +54,29 @@ class ControllerConfig:
     cw_mlp: tuple[float, float, float] = tuple(1.0 - w for w in _CW_PID)  # type: ignore[assignment]
     waypoint_period: float = 0.5
     """Time between predicted waypoints [s] (desired speed = gap / period)."""
-    standstill_guard: bool = False
-    """TransFuser's guard, absent from LeTFuser's code (``False``: the code): the steering
-    error is 0 while the car stands (speed < ``standstill_speed``) or the plan asks to stop
-    (desired speed < ``stop_plan_speed``), so the turn PID's window does not fill with the
-    bearing of a near-zero aim point, which is noise, and the car does not move off at full lock."""
-    standstill_speed: float = 0.01
-    """Speed below which the car counts as standing for ``standstill_guard`` [m/s] (TransFuser's 0.01)."""
-    stop_plan_speed: float = 0.4
-    """Desired speed below which the plan counts as a stop for ``standstill_guard`` [m/s]
-    (TransFuser's ``brake_speed``, 0.4)."""
 
     def __post_init__(self) -> None:
+        for name in ("turn_kp", "turn_ki", "turn_kd", "speed_kp", "speed_ki", "speed_kd", "clip_delta",
+                     "min_throttle"):
+            if not _finite(getattr(self, name)):
+                raise ValueError(f"{name} must be a finite number, not {getattr(self, name)!r}")
+        for name in ("turn_n", "speed_n"):
+            n = getattr(self, name)
+            if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= 10_000:
+                raise ValueError(f"{name} must be an integer from 1 to 10000 (PID window, ticks), not {n!r}")
+        if not (_finite(self.max_throttle) and 0.0 < self.max_throttle <= 1.0):
+            raise ValueError(f"max_throttle must be a number in (0, 1], not {self.max_throttle!r}")
+        if not (_finite(self.waypoint_period) and self.waypoint_period > 0.0):
+            raise ValueError(f"waypoint_period must be a positive number of seconds, not {self.waypoint_period!r}")
+        for name in ("cw_pid", "cw_mlp"):
+            w = getattr(self, name)
+            if not (isinstance(w, (tuple, list)) and len(w) == 3 and all(_finite(x) for x in w)):
+                raise ValueError(f"{name} must be three finite numbers (steer, throttle, brake), not {w!r}")
         t = self.min_throttle_mlp
         if t is not None and not (
             isinstance(t, (int, float)) and not isinstance(t, bool) and 0.0 <= t <= self.max_throttle
         ):
             raise ValueError(f"min_throttle_mlp must be null or a number in [0, {self.max_throttle}], not {t!r}")
-        if not isinstance(self.standstill_guard, bool):
-            raise ValueError(f"standstill_guard must be true or false, not {self.standstill_guard!r}")
-        for name in ("standstill_speed", "stop_plan_speed"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and not isinstance(v, bool) and 0.0 <= v < math.inf):
-                raise ValueError(f"{name} must be a non-negative number of m/s, not {v!r}")
 
 
 @dataclass(frozen=True)
@@ -125,8 +130,7 @@ class LeTFuserController:
         """PID on the waypoints: ``(steer, throttle, brake, desired_speed, angle)``.
 
         Aim at the mean of the first two waypoints (forward made +y); the
-        steering error is the aim's bearing in units of 90° (0 under
-        ``standstill_guard`` while standing or told to stop); the speed error is
+        steering error is the aim's bearing in units of 90°; the speed error is
         ``clip(desired − speed, 0, clip_delta)`` with desired = ‖wp0 − wp1‖ / period.
         """
         c = self.config
@@ -135,8 +139,6 @@ class LeTFuserController:
         aim = (wp[0] + wp[1]) / 2.0
         angle = math.degrees(math.pi / 2.0 - math.atan2(aim[1], aim[0])) / 90.0
         desired = float(np.linalg.norm(wp[0] - wp[1])) / c.waypoint_period
-        if c.standstill_guard and (float(speed) < c.standstill_speed or desired < c.stop_plan_speed):
-            angle = 0.0
         steer = _clip(self.turn_controller.step(angle), -1.0, 1.0)
         delta = _clip(desired - float(speed), 0.0, c.clip_delta)
         throttle = _clip(self.speed_controller.step(delta), 0.0, c.max_throttle)

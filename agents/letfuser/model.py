@@ -243,7 +243,7 @@ class LeTFuser(nn.Module):
 def build_model(name: str | LeTFuserConfig = "paper", **options: object) -> LeTFuser:
     """Build a LeTFuser network from a named config ("paper", "lite") or a config object.
 
-    Options (see :func:`agents.letfuser.config.named_config`): ``no_cvt``,
+    Options (see :func:`letfuser_bench.agents.letfuser.config.named_config`): ``no_cvt``,
     ``no_side_sdc``, ``no_control_branch``, ``include_unused_sdc_stages``,
     ``sdc`` (an :class:`SDCConfig` or dict), or any config field. The model is
     returned in eval mode with random initial weights.

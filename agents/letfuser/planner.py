@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from agents.base import RoadOption
+from letfuser_bench.agents.base import RoadOption
 
 GPS_SCALE = np.array([111324.60662786, 111319.490945])
 """Metres per degree of (lat, lon) as TransFuser uses them (CARLA 0.9.10, reference 0, 0)."""
@@ -23,14 +23,6 @@ GPS_SCALE = np.array([111324.60662786, 111319.490945])
 def gps_to_metres(lat: float, lon: float) -> np.ndarray:
     """``(lat, lon)`` [deg] → position [m] in the GPS-metres frame (north, east)."""
     return np.array([lat, lon], dtype=np.float64) * GPS_SCALE
-
-
-def command_index(command: RoadOption | int) -> int:
-    """Model input index of a navigation command: ``RoadOption.value − 1``, VOID → LANEFOLLOW."""
-    option = RoadOption(int(command))
-    if option == RoadOption.VOID:
-        option = RoadOption.LANEFOLLOW
-    return int(option.value) - 1
 
 
 def target_to_local(target: np.ndarray, position: np.ndarray, compass: float) -> np.ndarray:

@@ -152,7 +152,8 @@ class SemanticDepthCloud(nn.Module):
         self.register_buffer("crop_w", torch.from_numpy(crop_w.astype(np.int32)), persistent=False)
         self.register_buffer("base", torch.from_numpy(base.astype(np.int32)), persistent=False)
         # one contiguous int32 column per output slot (a local pixel feeds up to K output pixels)
-        self.register_buffer("table", torch.from_numpy(np.ascontiguousarray(table.T.astype(np.int32))), persistent=False)
+        self.register_buffer("table", torch.from_numpy(np.ascontiguousarray(table.T.astype(np.int32))),
+                             persistent=False)
         self.invalid_row = n_local
 
     def _local_to_output(self, w: int, rotations: list[float]) -> np.ndarray:

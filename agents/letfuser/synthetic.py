@@ -4,28 +4,24 @@ readings for a given pose, in the leaderboard's ``input_data`` format.
 """
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
 
-from .sensors import CAMERA_POSITIONS, DEFAULT_RIG, CameraRig, encode_depth
+from letfuser_bench.envs.sensors.carla_format import DEPTH_FAR_M
+from letfuser_bench.envs.sensors.kinematics import GRAVITY, gnss_from_location
 
-EARTH_RADIUS = 6378137.0
-"""CARLA's GNSS sphere radius [m]."""
+from .sensors import CAMERA_POSITIONS, DEFAULT_RIG, CameraRig, encode_depth
 
 
 def world_to_gnss(x: float, y: float, lat_ref: float = 0.0, lon_ref: float = 0.0) -> tuple[float, float]:
-    """CARLA world position [m] (x east, y south) → (lat, lon) [deg], CARLA's Mercator."""
-    scale = math.cos(math.radians(lat_ref))
-    mx = scale * lon_ref * math.pi * EARTH_RADIUS / 180.0 + x
-    my = scale * EARTH_RADIUS * math.log(math.tan((90.0 + lat_ref) * math.pi / 360.0)) - y
-    lon = mx * 180.0 / (math.pi * EARTH_RADIUS * scale)
-    lat = 360.0 * math.atan(math.exp(my / (EARTH_RADIUS * scale))) / math.pi - 90.0
+    """CARLA world position [m] (x east, y south) → (lat, lon) [deg], CARLA's Mercator
+    (:func:`letfuser_bench.envs.sensors.kinematics.gnss_from_location`, the one home of the projection)."""
+    lat, lon, _ = gnss_from_location(x, y, 0.0, lat_ref, lon_ref)
     return lat, lon
 
 
-def ground_plane_depth(rig: CameraRig = DEFAULT_RIG, far: float = 1000.0) -> np.ndarray:
+def ground_plane_depth(rig: CameraRig = DEFAULT_RIG, far: float = DEPTH_FAR_M) -> np.ndarray:
     """Planar depth [m] of a flat ground seen by a level camera at height ``rig.z``; sky = ``far``."""
     f = rig.focal_length
     v = np.arange(rig.height, dtype=np.float64) + 0.5 - rig.height / 2.0  # rows below the horizon > 0
@@ -61,6 +57,6 @@ def synthetic_input_data(
         data[f"depth_{pos}"] = (frame, depth_bgra.copy())
     lat, lon = world_to_gnss(x, y)
     data["gps"] = (frame, np.array([lat, lon, 0.0]))
-    data["imu"] = (frame, np.array([0.0, 0.0, 9.81, 0.0, 0.0, 0.0, compass]))
+    data["imu"] = (frame, np.array([0.0, 0.0, GRAVITY, 0.0, 0.0, 0.0, compass]))
     data["speed"] = (frame, {"speed": float(speed)})
     return data

@@ -18,7 +18,7 @@ import torch
 from safetensors import SafetensorError, safe_open
 from safetensors.torch import save_file
 
-from agents.base import AgentInputError
+from letfuser_bench.agents.base import AgentInputError
 
 from .config import IMAGENET_MEAN, IMAGENET_STD, LeTFuserConfig, config_diff, config_from_dict, config_to_dict
 
@@ -35,9 +35,16 @@ class WeightsError(AgentInputError):
         super().__init__(f"weights file '{self.path}': {problem}. {hint or TRAINING_HINT}")
 
 
-TRAINING_HINT = ("To make one: python -m letfuser_bench.collect --out DATA, then python -m letfuser_bench.train "
-                 "--config lite --data DATA --out RUN, and set \"weights\" in the agent config to RUN/best.safetensors "
-                 "(agents/letfuser/weights/MODEL_CARD.md gives the exact commands of the shipped file)")
+def training_hint(model: str = "lite") -> str:
+    """How to make a weights file for the named model config (the end of a WeightsError)."""
+    where = " (a GPU job: add --device cuda)" if model == "paper" else ""
+    return (f"To make one: python -m letfuser_bench.collect --out DATA, then python -m letfuser_bench.train "
+            f"--config {model} --data DATA --out RUN{where}, and set \"weights\" in the agent config to "
+            f"RUN/best.safetensors (docs/training.md gives the exact commands of the shipped file)")
+
+
+TRAINING_HINT = training_hint()
+"""The hint for the shipped ``lite`` network."""
 
 
 def sidecar_path(path: str | os.PathLike[str]) -> Path:

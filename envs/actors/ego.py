@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from envs.world.geometry import BoxSet, box_corners_2d
-from envs.world.semantics import Tag
+from letfuser_bench.envs.world.geometry import BoxSet, box_corners_2d
+from letfuser_bench.envs.world.semantics import Tag
 
 __all__ = ["EgoParams", "EgoState", "EgoVehicle"]
 

@@ -18,11 +18,11 @@ from enum import IntEnum
 
 import numpy as np
 
-from envs.actors.collision import CollisionClass, Footprints
-from envs.world.geometry import BoxSet
-from envs.world.semantics import Tag
-from envs.world.sidewalks import KERB_HEIGHT, Sidewalks
-from envs.world.signals import TrafficLights, WalkState
+from letfuser_bench.envs.actors.collision import CollisionClass, Footprints
+from letfuser_bench.envs.world.geometry import BoxSet
+from letfuser_bench.envs.world.semantics import Tag
+from letfuser_bench.envs.world.sidewalks import KERB_HEIGHT, Sidewalks
+from letfuser_bench.envs.world.signals import TrafficLights, WalkState
 
 __all__ = ["PedState", "Pedestrians"]
 
@@ -35,7 +35,8 @@ class PedState(IntEnum):
 
 
 CLOTHES = np.array([
-    (40, 40, 120), (120, 30, 30), (30, 90, 40), (200, 200, 190), (60, 60, 60), (150, 110, 60), (180, 60, 120), (20, 20, 20),
+    (40, 40, 120), (120, 30, 30), (30, 90, 40), (200, 200, 190),
+    (60, 60, 60), (150, 110, 60), (180, 60, 120), (20, 20, 20),
 ], np.uint8)
 
 

@@ -6,12 +6,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from envs.actors.kinds import KIND_SPECS, Kind
-from envs.actors.pedestrians import PedState, Pedestrians
-from envs.actors.vehicles import ObstacleEntry, VehicleFleet
-from envs.world.geometry import BoxSet
-from envs.world.signals import SignalTiming, TrafficLights
-from envs.world.town import Town
+from letfuser_bench.envs.actors.kinds import KIND_SPECS, Kind
+from letfuser_bench.envs.actors.pedestrians import Pedestrians, PedState
+from letfuser_bench.envs.actors.vehicles import ObstacleEntry, VehicleFleet
+from letfuser_bench.envs.world.geometry import BoxSet
+from letfuser_bench.envs.world.signals import SignalTiming, TrafficLights
+from letfuser_bench.envs.world.town import Town
 
 __all__ = ["TrafficDensity", "Traffic", "MAX_VEHICLES_PER_KM"]
 
@@ -51,7 +51,7 @@ class TrafficDensity:
             raise ValueError("traffic density: at most 480 vehicles+cyclists and 480 pedestrians")
 
     @staticmethod
-    def named(name: str) -> "TrafficDensity":
+    def named(name: str) -> TrafficDensity:
         """Presets: 'none', 'light', 'normal' (1WN), 'busy'."""
         presets = {
             "none": TrafficDensity(0, 0, 0),
@@ -91,7 +91,8 @@ class Traffic:
         self._ego_xy: np.ndarray | None = None
         # small towns cannot hold a big town's traffic: at most MAX_VEHICLES_PER_KM per km of street lanes
         street_km = float(town.graph.lanes.length[town.graph.lanes.junction < 0].sum()) / 1000.0
-        self._vehicle_caps = (max(1, int(MAX_VEHICLES_PER_KM * street_km)), max(1, int(0.25 * MAX_VEHICLES_PER_KM * street_km)))
+        self._vehicle_caps = (max(1, int(MAX_VEHICLES_PER_KM * street_km)),
+                              max(1, int(0.25 * MAX_VEHICLES_PER_KM * street_km)))
         cws = town.sidewalks.crosswalks
         self._cw_centres = np.array([c.ends.mean(axis=0) for c in cws]).reshape(-1, 2)
         self._cw_unsignalised = np.array([not c.signalised for c in cws], bool)
@@ -147,7 +148,8 @@ class Traffic:
     def _spawn_vehicles(self, centre: np.ndarray, missing: int, min_d: float, cyclist: bool, budget: int) -> None:
         if missing <= 0:
             return
-        lanes_c, s_c, xy_c = (self._cyc_lane, self._cyc_s, self._cyc_xy) if cyclist else (self._veh_lane, self._veh_s, self._veh_xy)
+        lanes_c, s_c, xy_c = ((self._cyc_lane, self._cyc_s, self._cyc_xy) if cyclist
+                              else (self._veh_lane, self._veh_s, self._veh_xy))
         dist = np.hypot(xy_c[:, 0] - centre[0], xy_c[:, 1] - centre[1])
         ok = np.flatnonzero((dist <= self.density.radius) & (dist >= min_d))
         if ok.size == 0:

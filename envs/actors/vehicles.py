@@ -23,12 +23,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from envs.actors.collision import CollisionClass, Footprints
-from envs.actors.kinds import KIND_SPECS, VEHICLE_COLORS, Kind
-from envs.world.geometry import BoxSet
-from envs.world.network import MERGE, SIGNAL, STOP, RoadGraph
-from envs.world.semantics import Tag
-from envs.world.signals import LightState, TrafficLights
+from letfuser_bench.envs.actors.collision import CollisionClass, Footprints
+from letfuser_bench.envs.actors.kinds import KIND_SPECS, VEHICLE_COLORS, Kind
+from letfuser_bench.envs.world.geometry import BoxSet
+from letfuser_bench.envs.world.network import MERGE, SIGNAL, STOP, RoadGraph
+from letfuser_bench.envs.world.semantics import Tag
+from letfuser_bench.envs.world.signals import LightState, TrafficLights
 
 __all__ = ["VehicleFleet", "ObstacleEntry", "IDM_DELTA"]
 
@@ -137,7 +137,8 @@ class VehicleFleet:
             succ = L.successors[lane]
             if succ:
                 merging = [c for c in L.predecessors[succ[0]] if c != lane]
-                self.end_overlap[lane] = _overlap_length(L.polyline(lane)[::-1], [L.polyline(c)[::-1] for c in merging], 2.2)
+                self.end_overlap[lane] = _overlap_length(L.polyline(lane)[::-1],
+                                                         [L.polyline(c)[::-1] for c in merging], 2.2)
         self.is_connector = L.junction >= 0
         self.stop_junction = g.stop_line_junction
         kinds = np.array([j.kind for j in g.junctions] + ["none"])
@@ -262,9 +263,10 @@ class VehicleFleet:
         body = BoxSet(c, np.zeros(idx.size), L, np.where(cyc, 0.25, W), body_h, yaw, sem, self.color[idx])
         fwd = np.stack([np.cos(yaw), np.sin(yaw)], 1)
         cab_shift = np.where(cyc, -0.15, -0.08 * L)
-        cab_color = np.where(cyc[:, None], np.array([[60, 60, 200]], np.uint8), (self.color[idx] * 0.6).astype(np.uint8))
-        cabin = BoxSet(c + fwd * cab_shift[:, None], body_h, np.where(cyc, 0.45, 0.55 * L), np.where(cyc, 0.5, 0.92 * W),
-                       np.where(cyc, 0.75, H - body_h), yaw, sem, cab_color)
+        cab_color = np.where(cyc[:, None], np.array([[60, 60, 200]], np.uint8),
+                             (self.color[idx] * 0.6).astype(np.uint8))
+        cabin = BoxSet(c + fwd * cab_shift[:, None], body_h, np.where(cyc, 0.45, 0.55 * L),
+                       np.where(cyc, 0.5, 0.92 * W), np.where(cyc, 0.75, H - body_h), yaw, sem, cab_color)
         return BoxSet.concat([body, cabin])
 
     # ------------------------------------------------------------------ stepping
@@ -494,7 +496,8 @@ class VehicleFleet:
         # --- pedestrians on crosswalks across this lane or the next one
         if crosswalk_blocked is not None and crosswalk_blocked.any():
             for k in np.flatnonzero(near | self.is_connector[lane]):
-                g = self._crosswalk_gap(lane[k], s[k], half[k], self.next_lane[idx[k]], crosswalk_blocked, crosswalk_people)
+                g = self._crosswalk_gap(lane[k], s[k], half[k], self.next_lane[idx[k]], crosswalk_blocked,
+                                        crosswalk_people)
                 if g < stop[k]:
                     stop[k] = g
         return stop
@@ -506,7 +509,7 @@ class VehicleFleet:
         for ln, base in ((lane, 0.0), (next_lane, L.length[lane] - s)):
             if ln < 0:
                 continue
-            for cw, s_in, s_out, q in self.crosswalk_lanes.get(int(ln), ()):
+            for cw, s_in, _s_out, q in self.crosswalk_lanes.get(int(ln), ()):
                 if not blocked[cw]:
                     continue
                 if people is not None and len(people[cw]):
@@ -550,7 +553,8 @@ class VehicleFleet:
                 self.s[i] -= L.length[self.lane[i]]
                 if self.stop_kind[self.lane[i]] in (SIGNAL, STOP):
                     self.line_crossings.append((self.time, int(self.uid[i]), int(self.lane[i]),
-                                                int(self.lights.lane_state[self.lane[i]]), bool(self.stopped_at_sign[i])))
+                                                int(self.lights.lane_state[self.lane[i]]),
+                                                bool(self.stopped_at_sign[i])))
                 self.lane[i] = nl
                 self.next_lane[i] = self.next_lane2[i]
                 path = self.paths.get(int(i))
@@ -597,7 +601,8 @@ class VehicleFleet:
                 ii = np.array([i])
                 v0 = min(self.v_max[i], self.v0_factor[i] * L.speed_limit[target])
                 a_free = self.a_max[i] * (1 - (v / max(v0, 0.1)) ** IDM_DELTA)
-                a_new = a_free + float(self._idm_interaction(ii, np.array([v]), np.array([e_v[lead] if lead is not None else v]),
+                a_new = a_free + float(self._idm_interaction(ii, np.array([v]),
+                                                             np.array([e_v[lead] if lead is not None else v]),
                                                              np.array([gap_lead]))[0])
                 if fol is not None:
                     vf = e_v[fol]

@@ -12,15 +12,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from envs.actors.collision import CollisionClass
-from envs.actors.kinds import Kind
-from envs.actors.pedestrians import PedState
-from envs.scenarios.base import EVENT_TYPES, TRIGGER_DISTANCE, ScenarioEvent
-from envs.simulation import Prop, World
-from envs.world.network import SIGNAL
-from envs.world.routing import DenseRoute
-from envs.world.semantics import Tag
-from envs.world.town import Town
+from letfuser_bench.envs.actors.collision import CollisionClass
+from letfuser_bench.envs.actors.kinds import Kind
+from letfuser_bench.envs.actors.pedestrians import PedState
+from letfuser_bench.envs.scenarios.base import EVENT_TYPES, TRIGGER_DISTANCE, ScenarioEvent
+from letfuser_bench.envs.simulation import Prop, World
+from letfuser_bench.envs.world.network import SIGNAL
+from letfuser_bench.envs.world.routing import DenseRoute
+from letfuser_bench.envs.world.semantics import Tag
+from letfuser_bench.envs.world.town import Town
 
 __all__ = ["ScenarioRunner", "random_events", "JUNCTION_EVENTS"]
 
@@ -308,7 +308,8 @@ class ScenarioRunner:
             return None
         jid, ego_app, j_k = ctx
         conn = int(self.route.lanes[j_k])
-        pick = self._conflicting(jid, conn, lambda c, app: app != ego_app and self.world.town.lanes.movement[c] == "straight")
+        pick = self._conflicting(jid, conn,
+                                 lambda c, app: app != ego_app and self.world.town.lanes.movement[c] == "straight")
         if pick is None:
             return None
         _, in_lane, c = pick
@@ -349,7 +350,8 @@ class ScenarioRunner:
         return None
 
 
-def random_events(town: Town, route: DenseRoute, rng: np.random.Generator, per_100m: float = 0.6) -> list[ScenarioEvent]:
+def random_events(town: Town, route: DenseRoute, rng: np.random.Generator,
+                  per_100m: float = 0.6) -> list[ScenarioEvent]:
     """A seeded mix of 1WA events along a route (for routes without scenario triggers)."""
     events: list[ScenarioEvent] = []
     n = max(1, int(route.length / 100.0 * per_100m))

@@ -1,7 +1,7 @@
 """Scenario layer: what happens around the ego beyond background traffic.
 
 ``1WN`` is background traffic only. ``1WA`` adds scripted events placed at
-trigger points along the route (see :mod:`envs.scenarios.adversarial`). An
+trigger points along the route (see :mod:`letfuser_bench.envs.scenarios.adversarial`). An
 event fires once, when the route point nearest the ego comes within
 :data:`TRIGGER_DISTANCE` of its trigger.
 """

@@ -9,10 +9,12 @@ Public entry points:
   :func:`read_speedometer`; :func:`gnss_from_location` / :func:`location_from_gnss`;
 * :class:`Lighting`, :func:`random_lighting`;
 * CARLA formats: :func:`encode_depth`, :func:`decode_depth`, :func:`encode_semantic`, :func:`decode_semantic`;
-* LeTFuser: :data:`LETFUSER_RIG`, :data:`LETFUSER_RIG_WITH_SEMANTICS`, :func:`rgb_strip`,
+* LeTFuser (the one home of the rig and its strips): :class:`CameraRig`, :data:`DEFAULT_RIG`,
+  :func:`letfuser_sensor_dicts`, :data:`LETFUSER_RIG`, :data:`LETFUSER_RIG_WITH_SEMANTICS`, :func:`rgb_strip`,
   :func:`depth_strip`, :func:`semantic_strip`, :func:`build_strip`.
 """
-from envs.sensors.carla_format import (
+from letfuser_bench.envs.sensors.carla_format import (
+    DEPTH_FAR_M,
     bgra_to_rgb,
     decode_depth,
     decode_semantic,
@@ -21,7 +23,7 @@ from envs.sensors.carla_format import (
     rgb_to_bgra,
     semantic_palette_bgra,
 )
-from envs.sensors.kinematics import (
+from letfuser_bench.envs.sensors.kinematics import (
     EgoKinematics,
     compass_from_yaw,
     gnss_from_location,
@@ -30,21 +32,26 @@ from envs.sensors.kinematics import (
     read_imu,
     read_speedometer,
 )
-from envs.sensors.letfuser_rig import (
+from letfuser_bench.envs.sensors.letfuser_rig import (
+    CAMERA_POSITIONS,
+    DEFAULT_RIG,
     LETFUSER_RIG,
     LETFUSER_RIG_DICTS,
     LETFUSER_RIG_WITH_SEMANTICS,
     LETFUSER_RIG_WITH_SEMANTICS_DICTS,
+    CameraRig,
     build_strip,
     depth_strip,
+    letfuser_sensor_dicts,
     rgb_strip,
+    rig_cameras,
     semantic_strip,
     strips_from_input_data,
 )
-from envs.sensors.lidar import LidarRenderer
-from envs.sensors.lighting import DEFAULT_LIGHTING, Lighting, random_lighting
-from envs.sensors.renderer import CameraRenderer, PreparedScene, RenderOutput
-from envs.sensors.specs import (
+from letfuser_bench.envs.sensors.lidar import LidarRenderer
+from letfuser_bench.envs.sensors.lighting import DEFAULT_LIGHTING, Lighting, random_lighting
+from letfuser_bench.envs.sensors.renderer import CameraRenderer, PreparedScene, RenderOutput
+from letfuser_bench.envs.sensors.specs import (
     CameraSpec,
     GnssSpec,
     ImuSpec,
@@ -57,14 +64,15 @@ from envs.sensors.specs import (
     parse_sensor_specs,
     spec_to_dict,
 )
-from envs.sensors.suite import CameraFrame, SensorSuite
-from envs.sensors.transforms import Mount, pinhole_intrinsics, rotation_matrix, sensor_world_pose
+from letfuser_bench.envs.sensors.suite import CameraFrame, SensorSuite
+from letfuser_bench.envs.sensors.transforms import Mount, pinhole_intrinsics, rotation_matrix, sensor_world_pose
 
 __all__ = [
-    "bgra_to_rgb", "decode_depth", "decode_semantic", "encode_depth", "encode_semantic", "rgb_to_bgra",
+    "DEPTH_FAR_M", "bgra_to_rgb", "decode_depth", "decode_semantic", "encode_depth", "encode_semantic", "rgb_to_bgra",
     "semantic_palette_bgra",
     "EgoKinematics", "compass_from_yaw", "gnss_from_location", "location_from_gnss", "read_gnss", "read_imu",
     "read_speedometer",
+    "CAMERA_POSITIONS", "CameraRig", "DEFAULT_RIG", "letfuser_sensor_dicts", "rig_cameras",
     "LETFUSER_RIG", "LETFUSER_RIG_DICTS", "LETFUSER_RIG_WITH_SEMANTICS", "LETFUSER_RIG_WITH_SEMANTICS_DICTS",
     "build_strip", "depth_strip", "rgb_strip", "semantic_strip", "strips_from_input_data",
     "LidarRenderer", "DEFAULT_LIGHTING", "Lighting", "random_lighting",

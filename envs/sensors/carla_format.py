@@ -3,7 +3,10 @@
 * ``sensor.camera.rgb``: H×W×4 uint8 BGRA.
 * ``sensor.camera.depth``: H×W×4 uint8 BGRA carrying planar depth
   ``d_m = 1000 · (R + 256·G + 65536·B) / (256³ − 1)``; 1000 m at the far
-  plane and for sky. Quantum 1000 / (2²⁴ − 1) ≈ 0.06 mm.
+  plane and for sky. Quantum 1000 / (2²⁴ − 1) ≈ 0.06 mm. Decoding multiplies
+  the 24-bit code (exact in float32) by the float32 constant
+  :data:`DEPTH_METRES_PER_CODE`: one float32 product, the same in the agent, the
+  dataset and the tests (this module is the one home of the codec).
 * ``sensor.camera.semantic_segmentation``: H×W×4 uint8 BGRA with the tag in
   the red channel (index 2), as CARLA's raw output.
 
@@ -15,11 +18,12 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from envs.world.semantics import N_CLASSES, PALETTE
+from letfuser_bench.envs.world.semantics import colorize
 
 __all__ = [
     "DEPTH_FAR_M",
     "DEPTH_SCALE",
+    "DEPTH_METRES_PER_CODE",
     "encode_depth",
     "decode_depth",
     "encode_semantic",
@@ -31,6 +35,8 @@ __all__ = [
 
 DEPTH_FAR_M: float = 1000.0
 DEPTH_SCALE: int = 256**3 - 1
+#: Metres per depth code, float32 (the decoder's one multiplier).
+DEPTH_METRES_PER_CODE: np.float32 = np.float32(DEPTH_FAR_M / DEPTH_SCALE)
 
 
 @njit(cache=True)
@@ -51,13 +57,13 @@ def _encode_depth(depth, out32):
 
 
 @njit(cache=True)
-def _decode_depth(bgra, out):
+def _decode_depth(bgra, k, out):
+    """BGRA(/BGR) bytes → float32 metres: ``float32(code) · k`` with ``k`` float32."""
     h, w = out.shape
-    k = DEPTH_FAR_M / DEPTH_SCALE
     for j in range(h):
         for i in range(w):
             code = np.int64(bgra[j, i, 2]) + 256 * np.int64(bgra[j, i, 1]) + 65536 * np.int64(bgra[j, i, 0])
-            out[j, i] = code * k
+            out[j, i] = np.float32(code) * k
 
 
 @njit(cache=True)
@@ -93,11 +99,13 @@ def decode_depth(bgra: np.ndarray) -> np.ndarray:
         raise ValueError(f"expected uint8 BGRA/BGR image, got {bgra.dtype} {bgra.shape}")
     if bgra.ndim == 3:
         out = np.empty(bgra.shape[:2], np.float32)
-        _decode_depth(bgra, out)
+        _decode_depth(bgra, DEPTH_METRES_PER_CODE, out)
         return out
     code = (bgra[..., 2].astype(np.int64) + 256 * bgra[..., 1].astype(np.int64)
             + 65536 * bgra[..., 0].astype(np.int64))
-    return (code * (DEPTH_FAR_M / DEPTH_SCALE)).astype(np.float32)
+    out = code.astype(np.float32)
+    out *= DEPTH_METRES_PER_CODE
+    return out
 
 
 def encode_semantic(tags: np.ndarray) -> np.ndarray:
@@ -135,5 +143,4 @@ def rgb_to_bgra(rgb: np.ndarray) -> np.ndarray:
 
 def semantic_palette_bgra(tags: np.ndarray) -> np.ndarray:
     """(H, W) tags → (H, W, 4) BGRA picture in the CityScapes-style palette (CARLA's converter)."""
-    rgb = PALETTE[np.clip(np.asarray(tags), 0, N_CLASSES - 1)]
-    return rgb_to_bgra(rgb)
+    return rgb_to_bgra(colorize(np.asarray(tags)))

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from envs.sensors.transforms import Mount, rotation_matrix_rad
+from letfuser_bench.envs.sensors.transforms import Mount, rotation_matrix_rad
 
 __all__ = [
     "EgoKinematics",
@@ -81,12 +81,17 @@ def gnss_from_location(
 def location_from_gnss(
     lat: float, lon: float, alt: float = 0.0, lat_ref: float = 0.0, lon_ref: float = 0.0, alt_ref: float = 0.0
 ) -> tuple[float, float, float]:
-    """Inverse of :func:`gnss_from_location`: (lat, lon [deg], alt [m]) → world (x, y, z) [m]."""
+    """Inverse of :func:`gnss_from_location`: (lat, lon [deg], alt [m]) → world (x, y, z) [m].
+
+    ``x = s·R·radians(lon − lon_ref)``, ``y = s·R·(ln tan((90 + lat_ref)·π/360) − ln tan((90 + lat)·π/360))``
+    with ``s = cos(lat_ref)``; the reference's own term is exactly 0 at ``lat_ref = 0``.
+    This is the one GNSS → world projection: agents that read the gnss sensor import it.
+    """
     scale = math.cos(lat_ref * math.pi / 180.0)
-    mx = lon * math.pi * EARTH_RADIUS_M * scale / 180.0
-    my = EARTH_RADIUS_M * scale * math.log(math.tan((90.0 + lat) * math.pi / 360.0))
-    x = mx - scale * lon_ref * math.pi * EARTH_RADIUS_M / 180.0
-    y = scale * EARTH_RADIUS_M * math.log(math.tan((90.0 + lat_ref) * math.pi / 360.0)) - my
+    r = EARTH_RADIUS_M * scale
+    y_ref = r * math.log(math.tan((90.0 + lat_ref) * math.pi / 360.0)) if lat_ref != 0.0 else 0.0
+    x = math.radians(lon - lon_ref) * r
+    y = y_ref - r * math.log(math.tan((90.0 + lat) * math.pi / 360.0))
     return x, y, alt - alt_ref
 
 
@@ -96,13 +101,18 @@ def compass_from_yaw(yaw: float) -> float:
     return 0.0 if c >= TWO_PI else c
 
 
-def read_gnss(ego: EgoKinematics, mount: Mount = Mount(), lat_ref: float = 0.0, lon_ref: float = 0.0) -> np.ndarray:
+_ORIGIN_MOUNT = Mount()
+"""A sensor at the vehicle origin, unrotated (the default mount)."""
+
+
+def read_gnss(ego: EgoKinematics, mount: Mount = _ORIGIN_MOUNT, lat_ref: float = 0.0,
+              lon_ref: float = 0.0) -> np.ndarray:
     """``sensor.other.gnss`` data: float64 [lat, lon, alt] of the mount point (noise-free)."""
     p = ego.point_to_world(mount.translation())
     return np.array(gnss_from_location(p[0], p[1], p[2], lat_ref, lon_ref), np.float64)
 
 
-def read_imu(ego: EgoKinematics, mount: Mount = Mount()) -> np.ndarray:
+def read_imu(ego: EgoKinematics, mount: Mount = _ORIGIN_MOUNT) -> np.ndarray:
     """``sensor.other.imu`` data: float64 [ax, ay, az, gx, gy, gz, compass] (noise-free).
 
     As CARLA's ``InertialMeasurementUnit``: the accelerometer reads the mount

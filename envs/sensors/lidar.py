@@ -5,7 +5,7 @@ frame) are rendered by the same rasteriser; each laser ray (elevation of its
 channel, azimuth of its firing) looks up the planar depth ``d`` of the pixel
 it passes through in the camera covering its azimuth, and the hit point is
 ``(d / x_ray) · ray`` with ``x_ray`` the ray's component along that camera's
-axis. 
+axis.
 
 Like CARLA 0.9.10: each tick covers ``360° · rotation_frequency / fps`` of
 azimuth (at most a full turn), continuing where the previous tick stopped
@@ -23,11 +23,11 @@ import math
 
 import numpy as np
 
-from envs.sensors.lighting import Lighting
-from envs.sensors.renderer import CameraRenderer, PreparedScene, Pose
-from envs.sensors.specs import LidarSpec
-from envs.sensors.transforms import rotation_matrix_rad, sensor_world_pose
-from envs.world.geometry import BoxSet
+from letfuser_bench.envs.sensors.lighting import Lighting
+from letfuser_bench.envs.sensors.renderer import CameraRenderer, Pose, PreparedScene
+from letfuser_bench.envs.sensors.specs import LidarSpec
+from letfuser_bench.envs.sensors.transforms import rotation_matrix_rad, sensor_world_pose
+from letfuser_bench.envs.world.geometry import BoxSet
 
 __all__ = ["LidarRenderer", "ATMOSPHERE_ATTENUATION"]
 

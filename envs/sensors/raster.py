@@ -1,6 +1,6 @@
 """The njit rasteriser kernel: rgb + planar depth + semantics in one pass.
 
-This module holds the compiled code only; :mod:`envs.sensors.renderer` wraps
+This module holds the compiled code only; :mod:`letfuser_bench.envs.sensors.renderer` wraps
 it (scene preparation, camera poses, output allocation). Everything runs on
 one core (``parallel=False``) and is compiled once (``cache=True``).
 

@@ -17,15 +17,16 @@ scratch buffers; use one per worker process.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Protocol, Sequence
+from typing import Protocol
 
 import numpy as np
 
-from envs.sensors.lighting import DEFAULT_LIGHTING, Lighting
-from envs.sensors.raster import FAR_PLANE, MAX_LAYER, MAX_TRIANGLES, TILE_SHIFT, render_views
-from envs.sensors.transforms import Mount, pinhole_intrinsics, sensor_world_pose
-from envs.world.geometry import BoxSet, Mesh
+from letfuser_bench.envs.sensors.lighting import DEFAULT_LIGHTING, Lighting
+from letfuser_bench.envs.sensors.raster import FAR_PLANE, MAX_LAYER, MAX_TRIANGLES, TILE_SHIFT, render_views
+from letfuser_bench.envs.sensors.transforms import Mount, pinhole_intrinsics, sensor_world_pose
+from letfuser_bench.envs.world.geometry import BoxSet, Mesh
 
 __all__ = ["PreparedScene", "CameraRenderer", "RenderOutput", "Pose", "FAR_PLANE"]
 

@@ -13,17 +13,18 @@ yaw [deg]).
 
 Supported types: ``sensor.camera.rgb``, ``sensor.camera.depth``,
 ``sensor.camera.semantic_segmentation``, ``sensor.lidar.ray_cast`` (rendered
-from depth, see :mod:`envs.sensors.lidar`), ``sensor.other.gnss``,
+from depth, see :mod:`letfuser_bench.envs.sensors.lidar`), ``sensor.other.gnss``,
 ``sensor.other.imu``, ``sensor.speedometer``.
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from numbers import Integral, Real
-from typing import Any, Iterable, Mapping, Union
+from typing import Any
 
-from envs.sensors.transforms import Mount
+from letfuser_bench.envs.sensors.transforms import Mount
 
 __all__ = [
     "SensorSpecError",
@@ -151,7 +152,7 @@ class SpeedometerSpec:
     type: str = SPEEDOMETER_TYPE
 
 
-SensorSpec = Union[CameraSpec, LidarSpec, GnssSpec, ImuSpec, SpeedometerSpec]
+SensorSpec = CameraSpec | LidarSpec | GnssSpec | ImuSpec | SpeedometerSpec
 
 
 def _err(sid: str, stype: str | None, fieldname: str, message: str) -> SensorSpecError:

@@ -11,17 +11,18 @@ of one resolution and fov are rendered in a single njit call.
 """
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from typing import Any, Iterable, Mapping
+from typing import Any
 
 import numpy as np
 
-from envs.sensors.carla_format import encode_depth, encode_semantic
-from envs.sensors.kinematics import EgoKinematics, read_gnss, read_imu, read_speedometer
-from envs.sensors.lidar import LidarRenderer
-from envs.sensors.lighting import Lighting
-from envs.sensors.renderer import CameraRenderer, PreparedScene
-from envs.sensors.specs import (
+from letfuser_bench.envs.sensors.carla_format import encode_depth, encode_semantic
+from letfuser_bench.envs.sensors.kinematics import EgoKinematics, read_gnss, read_imu, read_speedometer
+from letfuser_bench.envs.sensors.lidar import LidarRenderer
+from letfuser_bench.envs.sensors.lighting import Lighting
+from letfuser_bench.envs.sensors.renderer import CameraRenderer, PreparedScene
+from letfuser_bench.envs.sensors.specs import (
     CameraSpec,
     GnssSpec,
     ImuSpec,
@@ -30,8 +31,8 @@ from envs.sensors.specs import (
     SpeedometerSpec,
     parse_sensor_specs,
 )
-from envs.sensors.transforms import Mount
-from envs.world.geometry import BoxSet
+from letfuser_bench.envs.sensors.transforms import Mount
+from letfuser_bench.envs.world.geometry import BoxSet
 
 __all__ = ["SensorSuite", "CameraFrame"]
 

@@ -22,8 +22,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from envs.world.geometry import BoxSet, Mesh, MeshBuilder
-from envs.world.semantics import Tag
+from letfuser_bench.envs.world.geometry import BoxSet, Mesh, MeshBuilder
+from letfuser_bench.envs.world.semantics import Tag
 
 __all__ = ["TestTown", "EgoPose", "make_test_town", "add_ground_grid", "box_set"]
 
@@ -281,7 +281,7 @@ def make_test_town(
             x0, y0 = bx * pitch + ROAD_HALF, by * pitch + ROAD_HALF
             x1, y1 = (bx + 1) * pitch - ROAD_HALF, (by + 1) * pitch - ROAD_HALF
             mb.add_prism(_rect(x0, y0, x1, y1), 0.0, KERB, Tag.SIDEWALK, (125, 120, 115), PAVEMENT)
-            inner0x, inner0y, inner1x, inner1y = x0 + SIDEWALK, y0 + SIDEWALK, x1 - SIDEWALK, y1 - SIDEWALK
+            inner0x, inner0y, inner1x = x0 + SIDEWALK, y0 + SIDEWALK, x1 - SIDEWALK
             cell = (inner1x - inner0x) / 3.0
             for gx in range(3):
                 for gy in range(3):

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from envs.world.semantics import Tag
+from letfuser_bench.envs.world.semantics import Tag
 
 __all__ = ["Mesh", "MeshBuilder", "BoxSet", "box_corners_2d", "Tag"]
 
@@ -55,7 +55,7 @@ class Mesh:
         return self.vertices[self.faces].mean(axis=1)
 
     @staticmethod
-    def empty() -> "Mesh":
+    def empty() -> Mesh:
         return Mesh(
             np.zeros((0, 3), np.float32),
             np.zeros((0, 3), np.int32),
@@ -212,12 +212,12 @@ class BoxSet:
         return int(self.center.shape[0])
 
     @staticmethod
-    def empty() -> "BoxSet":
+    def empty() -> BoxSet:
         z = np.zeros(0)
         return BoxSet(np.zeros((0, 2)), z, z, z, z, z, np.zeros(0, np.uint8), np.zeros((0, 3), np.uint8))
 
     @staticmethod
-    def concat(sets: list["BoxSet"]) -> "BoxSet":
+    def concat(sets: list[BoxSet]) -> BoxSet:
         sets = [s for s in sets if len(s)]
         if not sets:
             return BoxSet.empty()

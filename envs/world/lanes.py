@@ -5,14 +5,22 @@ resampled once into a polyline with uniform arc-length spacing ``ds`` [m], so
 that pose look-ups for thousands of (lane, s, lateral) queries are a couple of
 array gathers, and nearest-lane queries go through a spatial hash of the
 samples instead of scanning the network.
+
+The lanes themselves are highway-env lanes: :class:`SampledLane` is an
+``AbstractLane`` over those same uniform samples, the road network of a town
+holds one per lane, and :meth:`LaneTable.from_lanes` compiles the table from the
+network's lanes. Both answer pose queries through one function,
+:func:`interpolate_samples`, so a lane and its table row agree bit for bit.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from highway_env.road.lane import AbstractLane, LineType
 
-__all__ = ["LaneTable", "LaneInfo", "resample_polyline"]
+__all__ = ["LaneTable", "LaneInfo", "SampledLane", "interpolate_samples", "resample_polyline"]
 
 NO_JUNCTION = -1
 
@@ -62,6 +70,185 @@ class LaneInfo:
     n_lanes: int
 
 
+def interpolate_samples(
+    points: np.ndarray,
+    heading_samples: np.ndarray,
+    offset: np.ndarray | int,
+    count: np.ndarray | int,
+    length: np.ndarray | float,
+    ds: float,
+    s: np.ndarray | float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Centreline pose at arc length ``s`` [m] on uniformly sampled lanes (THE pose rule).
+
+    A lane's samples ``points[offset : offset + count]`` lie ``ds`` [m] apart
+    along the centreline (the last segment may be shorter; ``length`` [m] is the
+    sum of the segments). ``s`` is clipped to ``[0, length]``; the position is
+    the linear interpolation on the segment containing ``s``, the heading [rad]
+    that segment's direction. ``offset``, ``count``, ``length`` and ``s``
+    broadcast together (one lane or many).
+
+    Returns:
+        ``(position (..., 2) [m], heading (...) [rad])``.
+    """
+    s = np.clip(np.asarray(s, np.float64), 0.0, length)
+    k = np.minimum((s / ds).astype(np.int64), count - 2)
+    k = np.maximum(k, 0)
+    i0 = offset + k
+    s0 = k * ds
+    seg_len = np.where(k == count - 2, length - s0, ds)
+    t = np.clip((s - s0) / np.maximum(seg_len, 1e-9), 0.0, 1.0)
+    p0 = points[i0]
+    p1 = points[i0 + 1]
+    pos = p0 + (p1 - p0) * t[..., None]
+    return pos, heading_samples[i0]
+
+
+_MEMO_SIZE = 256  #: positions whose lane coordinates a SampledLane remembers
+
+
+def _lateral_unit(heading: np.ndarray) -> np.ndarray:
+    """Unit vector (..., 2) to the right of the driving direction (x east, y south)."""
+    return np.stack([-np.sin(heading), np.cos(heading)], -1)
+
+
+class SampledLane(AbstractLane):
+    """A highway-env lane over a centreline resampled every ``ds`` metres.
+
+    The samples are the ones :func:`resample_polyline` produces; the lane's pose
+    rule is :func:`interpolate_samples`, the same one :class:`LaneTable` uses,
+    so a town's highway-env network and its table describe one geometry.
+    Frame: world x east, y south [m]; headings [rad] clockwise from +x (as
+    highway-env's own); lateral coordinates positive to the right of travel.
+
+    Args:
+        samples: (N, 2) centreline points [m], N ≥ 2, uniform spacing ``ds``.
+        ds: sample spacing [m].
+        width: lane width [m].
+        speed_limit: [m/s].
+        line_types: highway-env side line types (markings are drawn by the scenery).
+    """
+
+    def __init__(
+        self,
+        samples: np.ndarray,
+        ds: float,
+        width: float = AbstractLane.DEFAULT_WIDTH,
+        speed_limit: float = 20.0,
+        line_types: tuple[LineType, LineType] = (LineType.NONE, LineType.NONE),
+        forbidden: bool = False,
+        priority: int = 0,
+    ) -> None:
+        self.samples = np.asarray(samples, np.float64)
+        if self.samples.ndim != 2 or self.samples.shape[1] != 2 or len(self.samples) < 2:
+            raise ValueError(f"a lane needs (N >= 2, 2) samples, got shape {self.samples.shape}")
+        self.ds = float(ds)
+        d = np.diff(self.samples, axis=0)
+        self.segment_length = np.linalg.norm(d, axis=1)
+        self.length = float(self.segment_length.sum())
+        h = np.arctan2(d[:, 1], d[:, 0])
+        #: heading of each sample [rad]: the direction of the segment it starts (last: previous)
+        self.heading_samples = np.concatenate([h, h[-1:]])
+        self._unit = d / np.maximum(self.segment_length, 1e-12)[:, None]
+        # the pose rule's parametrisation: segment k spans s in [k·ds, k·ds + span_k] (the last one ends at length)
+        self._s0 = np.arange(len(d)) * self.ds
+        self._span = np.full(len(d), self.ds)
+        self._span[-1] = self.length - self._s0[-1]
+        self.width = float(width)
+        self.speed_limit = float(speed_limit)
+        self.line_types = list(line_types)
+        self.forbidden = forbidden
+        self.priority = priority
+        self._memo: dict[tuple[float, float], tuple[float, float]] = {}
+        self._lists: tuple[list[list[float]], list[float]] | None = None  # plain-float samples, on first use
+
+    @classmethod
+    def from_polyline(cls, polyline: np.ndarray, ds: float, **kwargs) -> SampledLane:
+        """The lane over ``resample_polyline(polyline, ds)``."""
+        return cls(resample_polyline(polyline, ds), ds, **kwargs)
+
+    def _pose(self, longitudinal: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+        return interpolate_samples(self.samples, self.heading_samples, 0, len(self.samples), self.length,
+                                   self.ds, longitudinal)
+
+    def _pose_scalar(self, s: float) -> tuple[float, float, float]:
+        """:func:`interpolate_samples` for one ``s`` [m] in plain floats: the same IEEE
+        operations in the same order (so the same bits), without numpy's per-call overhead
+        (highway-env asks for one pose at a time, thousands of times per step)."""
+        s = min(max(float(s), 0.0), self.length)
+        last = len(self.samples) - 2
+        k = max(min(int(s / self.ds), last), 0)
+        s0 = k * self.ds
+        seg_len = self.length - s0 if k == last else self.ds
+        t = min(max((s - s0) / max(seg_len, 1e-9), 0.0), 1.0)
+        if self._lists is None:
+            self._lists = (self.samples.tolist(), self.heading_samples.tolist())
+        points, headings = self._lists
+        (x0, y0), (x1, y1) = points[k], points[k + 1]
+        return x0 + (x1 - x0) * t, y0 + (y1 - y0) * t, headings[k]
+
+    def position(self, longitudinal: float, lateral: float) -> np.ndarray:
+        """World position (2,) [m] at arc length ``longitudinal`` [m] (clipped to the lane)
+        and ``lateral`` [m] to the right (either may be an array)."""
+        if np.ndim(longitudinal) == 0 and np.ndim(lateral) == 0:
+            x, y, h = self._pose_scalar(longitudinal)
+            if lateral == 0:
+                return np.array((x, y))
+            lat = float(lateral)
+            return np.array((x + float(-np.sin(h)) * lat, y + float(np.cos(h)) * lat))
+        pos, h = self._pose(longitudinal)
+        return pos + _lateral_unit(h) * np.asarray(lateral, np.float64)[..., None]
+
+    def heading_at(self, longitudinal: float) -> float:
+        """Lane heading [rad] at arc length ``longitudinal`` [m]."""
+        if np.ndim(longitudinal) == 0:
+            return self._pose_scalar(longitudinal)[2]
+        return float(self._pose(longitudinal)[1])
+
+    def width_at(self, longitudinal: float) -> float:
+        """Lane width [m] (constant along the lane)."""
+        return self.width
+
+    def local_coordinates(self, position: np.ndarray) -> tuple[float, float]:
+        """``(longitudinal, lateral)`` [m] of a world position: the foot on the nearest
+        segment; before the first / past the last segment the end segments extend, as
+        highway-env's straight lanes do, so positions off either end get s < 0 / s > length.
+
+        highway-env asks this many times per step for the same few positions (every
+        ``lane_distance_to``), so the answers of the last :data:`_MEMO_SIZE` distinct
+        positions are kept (a pure function of the position: the cache cannot go stale).
+        """
+        key = (float(position[0]), float(position[1]))
+        hit = self._memo.get(key)
+        if hit is None:
+            if len(self._memo) >= _MEMO_SIZE:
+                self._memo.clear()
+            hit = self._memo[key] = self._local_coordinates(np.array(key))
+        return hit
+
+    def _local_coordinates(self, xy: np.ndarray) -> tuple[float, float]:
+        rel = xy - self.samples[:-1]
+        along = (rel * self._unit).sum(1)
+        t = np.clip(along, 0.0, self.segment_length)
+        foot = rel - self._unit * t[:, None]
+        k = int(np.argmin((foot * foot).sum(1)))
+        u = self._unit[k]
+        lateral = float(-rel[k, 0] * u[1] + rel[k, 1] * u[0])
+        a, chord = float(along[k]), float(self.segment_length[k])
+        if k == 0 and a < 0.0:  # before the start: the first segment extends
+            return a, lateral
+        if k == len(along) - 1 and a > chord:  # past the end: the last segment extends
+            return self.length + (a - chord), lateral
+        # on the segment: invert the pose rule (the fraction of the chord, times the segment's span in s)
+        return float(self._s0[k] + float(t[k]) / max(chord, 1e-12) * self._span[k]), lateral
+
+    def to_config(self) -> dict:
+        return {"class_path": f"{type(self).__module__}.{type(self).__name__}",
+                "config": {"samples": self.samples.tolist(), "ds": self.ds, "width": self.width,
+                           "speed_limit": self.speed_limit, "line_types": [int(x) for x in self.line_types],
+                           "forbidden": self.forbidden, "priority": self.priority}}
+
+
 class LaneTable:
     """Uniformly resampled lane centrelines with vectorised pose and nearest-lane queries.
 
@@ -84,23 +271,46 @@ class LaneTable:
         ds: float = 0.5,
         cell: float = 20.0,
     ) -> None:
+        self._compile([SampledLane.from_polyline(p, ds, width=i.width, speed_limit=i.speed_limit)
+                       for p, i in zip(polylines, infos)], infos, successors, left, right, ds, cell)
+
+    @classmethod
+    def from_lanes(
+        cls,
+        lanes: Sequence[SampledLane],
+        infos: list[LaneInfo],
+        successors: list[list[int]],
+        left: list[int],
+        right: list[int],
+        cell: float = 20.0,
+    ) -> LaneTable:
+        """Compile the table from highway-env lanes (a town's network is the source).
+
+        Args:
+            lanes: one :class:`SampledLane` per lane id, all with the same ``ds``.
+            infos, successors, left, right, cell: as for the constructor.
+        """
+        ds = {lane.ds for lane in lanes}
+        if len(ds) != 1:
+            raise ValueError(f"all lanes must share one sample spacing, got {sorted(ds)}")
+        table = cls.__new__(cls)
+        table._compile(list(lanes), infos, successors, left, right, ds.pop(), cell)
+        return table
+
+    def _compile(self, lanes: list[SampledLane], infos: list[LaneInfo], successors: list[list[int]],
+                 left: list[int], right: list[int], ds: float, cell: float) -> None:
         self.ds = float(ds)
         self.infos = infos
-        self.n = len(polylines)
-        samples = [resample_polyline(p, ds) for p in polylines]
+        self.n = len(lanes)
+        #: the highway-env lane of each lane id
+        self.hl_lanes = lanes
+        samples = [lane.samples for lane in lanes]
         counts = np.array([len(p) for p in samples])
         self.offset = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
         self.count = counts.astype(np.int64)
         self.points = np.concatenate(samples)
-        seg = [np.linalg.norm(np.diff(p, axis=0), axis=1) for p in samples]
-        self.length = np.array([s.sum() for s in seg])
-        # heading of each sample: direction of the segment it starts (last sample: previous)
-        heads = []
-        for p in samples:
-            d = np.diff(p, axis=0)
-            h = np.arctan2(d[:, 1], d[:, 0])
-            heads.append(np.concatenate([h, h[-1:]]))
-        self.heading_samples = np.concatenate(heads)
+        self.length = np.array([lane.length for lane in lanes])
+        self.heading_samples = np.concatenate([lane.heading_samples for lane in lanes])
         self.width = np.array([i.width for i in infos])
         self.speed_limit = np.array([i.speed_limit for i in infos])
         self.junction = np.array([i.junction for i in infos], np.int64)
@@ -127,27 +337,16 @@ class LaneTable:
         self._build_hash(cell)
 
     # ------------------------------------------------------------------ poses
-    def _interp(self, lane: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _interp(self, lane: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         lane = np.asarray(lane, np.int64)
-        s = np.clip(np.asarray(s, np.float64), 0.0, self.length[lane])
-        k = np.minimum((s / self.ds).astype(np.int64), self.count[lane] - 2)
-        k = np.maximum(k, 0)
-        i0 = self.offset[lane] + k
-        s0 = k * self.ds
-        seg_len = np.where(k == self.count[lane] - 2, self.length[lane] - s0, self.ds)
-        t = np.clip((s - s0) / np.maximum(seg_len, 1e-9), 0.0, 1.0)
-        p0 = self.points[i0]
-        p1 = self.points[i0 + 1]
-        pos = p0 + (p1 - p0) * t[..., None]
-        heading = self.heading_samples[i0]
-        return pos, heading, t
+        return interpolate_samples(self.points, self.heading_samples, self.offset[lane], self.count[lane],
+                                   self.length[lane], self.ds, s)
 
     def position(self, lane: np.ndarray, s: np.ndarray, lateral: np.ndarray | float = 0.0) -> np.ndarray:
         """World positions (..., 2) [m] at arc length ``s`` [m] and lateral offset [m]
         (positive to the right of the driving direction)."""
-        pos, h, _ = self._interp(lane, s)
-        lateral = np.asarray(lateral, np.float64)
-        return pos + np.stack([-np.sin(h), np.cos(h)], -1) * lateral[..., None]
+        pos, h = self._interp(lane, s)
+        return pos + _lateral_unit(h) * np.asarray(lateral, np.float64)[..., None]
 
     def heading(self, lane: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Lane heading [rad] at arc length ``s`` [m]."""
@@ -155,9 +354,8 @@ class LaneTable:
 
     def pose(self, lane: np.ndarray, s: np.ndarray, lateral: np.ndarray | float = 0.0) -> tuple[np.ndarray, np.ndarray]:
         """``(position (..., 2), heading (...))`` in one gather."""
-        pos, h, _ = self._interp(lane, s)
-        lateral = np.asarray(lateral, np.float64)
-        return pos + np.stack([-np.sin(h), np.cos(h)], -1) * lateral[..., None], h
+        pos, h = self._interp(lane, s)
+        return pos + _lateral_unit(h) * np.asarray(lateral, np.float64)[..., None], h
 
     def polyline(self, lane: int) -> np.ndarray:
         """The resampled centreline (N, 2) [m] of one lane."""

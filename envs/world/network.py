@@ -4,8 +4,18 @@ A town plan is a set of :class:`NodePlan` (junctions, ramp merges/diverges)
 joined by :class:`StreetPlan` (a centreline with lanes in each direction). The
 builder turns a plan into lanes: street lanes offset from the centreline, and
 inside every node one connector lane per allowed movement (left / straight /
-right), all registered as real highway-env lanes in a
-``PartitionedRoadNetwork`` and compiled into a :class:`~envs.world.lanes.LaneTable`.
+right). Every lane is a highway-env :class:`~envs.world.lanes.SampledLane`
+registered in a :class:`TownRoadNetwork`; the network is the source of the
+geometry, and the :class:`~envs.world.lanes.LaneTable` is compiled from the
+network's lanes (the same samples, the same pose rule).
+
+highway-env topology: a carriageway (one direction of a street) is a
+highway-env road from node ``"<street>:<ab|ba>:start"`` to
+``"<street>:<ab|ba>:end"`` whose lanes are numbered from the innermost
+(leftmost) as highway-env numbers them; a junction connector is a lane of the
+road from the end node of the carriageway it leaves to the start node of the
+carriageway it joins (connectors between the same two carriageways are
+parallel lanes of one road). ``LaneInfo.index`` is each lane's index in it.
 
 Conventions: world x east, y south [m]; headings [rad] clockwise from +x;
 right-hand traffic, so a carriageway's lanes lie to the right of its
@@ -17,13 +27,12 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from highway_env.road.lane import LineType, PolyLaneFixedWidth, StraightLane
-from highway_env.road.partitioned_road import PartitionedRoadNetwork
+from highway_env.road.road import LaneIndex, RoadNetwork
 
-from envs.world.lanes import LaneInfo, LaneTable, resample_polyline
+from letfuser_bench.envs.world.lanes import LaneInfo, LaneTable, SampledLane, resample_polyline
 
 __all__ = [
-    "NodePlan", "StreetPlan", "Arm", "Junction", "Street", "RoadGraph", "build_road_graph",
+    "NodePlan", "StreetPlan", "Arm", "Junction", "Street", "RoadGraph", "TownRoadNetwork", "build_road_graph",
     "SIGNAL", "STOP", "MERGE", "DIVERGE", "SPLIT", "JUNCTION_KINDS",
 ]
 
@@ -171,11 +180,48 @@ class Street:
     offsets_ba: list[float]
 
 
+class TownRoadNetwork(RoadNetwork):
+    """highway-env's ``RoadNetwork`` of a town, with nearest-lane queries answered by the
+    compiled :class:`LaneTable`'s spatial hash (highway-env's own scan visits every lane).
+
+    Attributes:
+        lane_indices: highway-env lane index of each lane id.
+        lane_id: lane id of each highway-env lane index.
+        table: the table compiled from this network (set by :func:`build_road_graph`).
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.lane_indices: list[LaneIndex] = []
+        self.lane_id: dict[LaneIndex, int] = {}
+        self.table: LaneTable | None = None
+
+    def add_lane(self, _from: str, _to: str, lane: SampledLane) -> None:
+        """Register ``lane`` as the next lane id (and the next lane of road ``_from → _to``)."""
+        super().add_lane(_from, _to, lane)
+        index = (_from, _to, len(self.graph[_from][_to]) - 1)
+        self.lane_id[index] = len(self.lane_indices)
+        self.lane_indices.append(index)
+
+    def lanes_by_id(self) -> list[SampledLane]:
+        """Every lane, in lane-id order."""
+        return [self.get_lane(index) for index in self.lane_indices]
+
+    def get_closest_lane_index(self, position: np.ndarray, heading: float | None = None) -> LaneIndex:
+        """The lane nearest to ``position`` [m] (heading [rad] breaks ties, as highway-env's
+        ``distance_with_heading`` does), through the table's spatial hash when it finds one."""
+        if self.table is not None:
+            lane = self.table.project(np.asarray(position, np.float64)[:2], heading, heading_weight=1.0)[0]
+            if lane >= 0:
+                return self.lane_indices[lane]
+        return super().get_closest_lane_index(position, heading)
+
+
 @dataclass
 class RoadGraph:
     """Everything the lanes of a town are: highway-env network + compiled table + topology."""
 
-    network: PartitionedRoadNetwork
+    network: TownRoadNetwork
     lanes: LaneTable
     streets: list[Street]
     junctions: list[Junction]
@@ -207,7 +253,8 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
     return np.array(lower[:-1] + upper[:-1])
 
 
-def filleted_polyline(points: list[np.ndarray], radius: float, ds: float = 0.5, max_leg_fraction: float = 0.45) -> np.ndarray:
+def filleted_polyline(points: list[np.ndarray], radius: float, ds: float = 0.5,
+                      max_leg_fraction: float = 0.45) -> np.ndarray:
     """A polyline through ``points`` whose interior corners are rounded by circular arcs."""
     pts = [np.asarray(p, np.float64) for p in points]
     out = [pts[0]]
@@ -303,6 +350,7 @@ class _LaneCollector:
         self.left: list[int] = []
         self.right: list[int] = []
         self.street_dir: list[int] = []
+        self.road_lanes: dict[tuple[str, str], int] = {}  # lanes so far per highway-env road
 
     def add(self, poly: np.ndarray, info: LaneInfo, street_dir: int) -> int:
         self.polylines.append(poly)
@@ -311,6 +359,8 @@ class _LaneCollector:
         self.left.append(-1)
         self.right.append(-1)
         self.street_dir.append(street_dir)
+        road = info.index[:2]
+        self.road_lanes[road] = self.road_lanes.get(road, 0) + 1
         return len(self.polylines) - 1
 
 
@@ -375,7 +425,7 @@ def build_road_graph(nodes: list[NodePlan], streets: list[StreetPlan], ds: float
         w = sp.lane_width
         one_way = sp.lanes_ab == 0 or sp.lanes_ba == 0
 
-        def offsets(n: int) -> list[float]:
+        def offsets(n: int, one_way: bool = one_way, w: float = w, sp: StreetPlan = sp) -> list[float]:
             if one_way:
                 return [(k + 0.5) * w - 0.5 * n * w for k in range(n)]
             return [0.5 * sp.median + (k + 0.5) * w for k in range(n)]
@@ -388,7 +438,8 @@ def build_road_graph(nodes: list[NodePlan], streets: list[StreetPlan], ds: float
             for k, off in enumerate(offs[direction]):
                 poly = offset_polyline(poly_c, off)
                 info = LaneInfo(
-                    index=(f"{sp.id}:{direction}", "", k), street=si, junction=-1, movement="follow",
+                    index=(f"{sp.id}:{direction}:start", f"{sp.id}:{direction}:end", k), street=si, junction=-1,
+                    movement="follow",
                     width=w, speed_limit=sp.speed_limit, lane_pos=k, n_lanes=n,
                 )
                 lane_ids.append(col.add(poly, info, +1 if direction == "ab" else -1))
@@ -467,8 +518,9 @@ def build_road_graph(nodes: list[NodePlan], streets: list[StreetPlan], ds: float
                     else:
                         poly = hermite(p0, h0, p1, h1, ds)
                     curv_limit = math.sqrt(TURN_LATERAL_ACCEL * _min_radius(poly))
+                    road = (col.infos[lin].index[1], col.infos[lout].index[0])
                     info = LaneInfo(
-                        index=(f"{n.id}:{ai}", f"{n.id}:{bi}", len(j.connectors)), street=-1, junction=ni,
+                        index=(*road, col.road_lanes.get(road, 0)), street=-1, junction=ni,
                         movement=mv, width=w_lane,
                         speed_limit=min(col.infos[lin].speed_limit, col.infos[lout].speed_limit, curv_limit),
                         lane_pos=0, n_lanes=1,
@@ -495,20 +547,15 @@ def build_road_graph(nodes: list[NodePlan], streets: list[StreetPlan], ds: float
                     j.conflicts[a].add(b)
                     j.conflicts[b].add(a)
 
-    table = LaneTable(col.polylines, col.infos, col.succ, col.left, col.right, ds=ds)
-
-    network = PartitionedRoadNetwork(partition_gridsize=50)
-    for lane_id, poly in enumerate(col.polylines):
-        info = col.infos[lane_id]
-        _from, _to = f"L{lane_id}", f"L{lane_id}:end"
-        if np.allclose(_straightness(poly), 0.0, atol=0.02):
-            lane = StraightLane(poly[0], poly[-1], width=info.width, line_types=(LineType.NONE, LineType.NONE),
-                                speed_limit=info.speed_limit)
-        else:
-            lane = PolyLaneFixedWidth([tuple(p) for p in poly[:: max(1, int(2.0 / ds))]] + [tuple(poly[-1])],
-                                      width=info.width, line_types=(LineType.NONE, LineType.NONE),
-                                      speed_limit=info.speed_limit)
-        network.add_lane(_from, _to, lane)
+    # the highway-env network is the source of the geometry; the table is compiled from its lanes
+    network = TownRoadNetwork()
+    for poly, info in zip(col.polylines, col.infos):
+        network.add_lane(info.index[0], info.index[1],
+                         SampledLane.from_polyline(poly, ds, width=info.width, speed_limit=info.speed_limit))
+    if network.lane_indices != [info.index for info in col.infos]:
+        raise AssertionError("lane indices of the network and the lane infos disagree")
+    table = LaneTable.from_lanes(network.lanes_by_id(), col.infos, col.succ, col.left, col.right)
+    network.table = table
 
     stop_line_junction = np.full(table.n, -1, np.int64)
     for j in junctions:
@@ -519,13 +566,3 @@ def build_road_graph(nodes: list[NodePlan], streets: list[StreetPlan], ds: float
     return RoadGraph(network, table, built_streets, junctions, street_index, node_index,
                      np.array(col.street_dir, np.int64), stop_line_junction)
 
-
-def _straightness(poly: np.ndarray) -> float:
-    """Largest distance [m] of a polyline's points from its chord."""
-    p0, p1 = poly[0], poly[-1]
-    d = p1 - p0
-    n = np.linalg.norm(d)
-    if n < 1e-9:
-        return 0.0
-    normal = np.array([-d[1], d[0]]) / n
-    return float(np.abs((poly - p0) @ normal).max())

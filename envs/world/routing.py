@@ -15,12 +15,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from envs.world.town import Town
+from letfuser_bench.envs.world.commands import (
+    CHANGELANELEFT,
+    CHANGELANERIGHT,
+    LANEFOLLOW,
+    LEFT,
+    N_COMMANDS,
+    RIGHT,
+    STRAIGHT,
+    VOID,
+    RoadOption,
+    command_index,
+)
+from letfuser_bench.envs.world.town import Town
 
-__all__ = ["VOID", "LEFT", "RIGHT", "STRAIGHT", "LANEFOLLOW", "CHANGELANELEFT", "CHANGELANERIGHT",
+__all__ = ["RoadOption", "command_index", "N_COMMANDS",
+           "VOID", "LEFT", "RIGHT", "STRAIGHT", "LANEFOLLOW", "CHANGELANELEFT", "CHANGELANERIGHT",
            "DenseRoute", "RoutingError", "plan_route", "random_route", "downsample_indices"]
 
-VOID, LEFT, RIGHT, STRAIGHT, LANEFOLLOW, CHANGELANELEFT, CHANGELANERIGHT = -1, 1, 2, 3, 4, 5, 6
+
 LANE_CHANGE_COST = 25.0  #: extra cost of a lane change in the shortest-path search [m]
 LANE_CHANGE_LENGTH = 20.0  #: distance over which the dense route moves to the next lane [m]
 SNAP_DISTANCE = 5.0  #: keypoints farther than this from every lane are rejected [m]
@@ -116,7 +129,8 @@ def _shortest(town: Town, start: tuple[int, float], goal: tuple[int, float]) -> 
     return seq[::-1]
 
 
-def plan_route(town: Town, keypoints: np.ndarray, spacing: float = 1.0, first_heading: float | None = None) -> DenseRoute:
+def plan_route(town: Town, keypoints: np.ndarray, spacing: float = 1.0,
+               first_heading: float | None = None) -> DenseRoute:
     """Join keypoints (K, 2) [m] along lanes and sample every ``spacing`` metres.
 
     Raises:
@@ -180,7 +194,7 @@ def _sample(town: Town, pieces: list[tuple[int, float, float, str]], spacing: fl
     L = town.lanes
     lanes, ss, opts = [], [], []
     pending = 0.0  # distance carried over between pieces so spacing stays uniform
-    for idx, (lane, s0, s1, how) in enumerate(pieces):
+    for lane, s0, s1, how in pieces:
         if s1 <= s0 + 1e-9:
             continue
         s_vals = np.arange(s0 + pending, s1, spacing)

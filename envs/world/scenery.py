@@ -13,13 +13,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from envs.actors.collision import CollisionClass, Footprints, StaticFootprints
-from envs.world.geometry import BoxSet, Mesh, MeshBuilder, box_corners_2d
-from envs.world.lanes import resample_polyline
-from envs.world.network import SIGNAL, STOP, STOP_LINE_GAP, offset_polyline
-from envs.world.semantics import Tag
-from envs.world.sidewalks import KERB_HEIGHT, SIDEWALK_WIDTH
-from envs.world.signals import LightState
+from letfuser_bench.envs.world.footprints import CollisionClass, Footprints, StaticFootprints, boxes_overlap
+from letfuser_bench.envs.world.geometry import BoxSet, Mesh, MeshBuilder, box_corners_2d
+from letfuser_bench.envs.world.lanes import resample_polyline
+from letfuser_bench.envs.world.network import SIGNAL, STOP, offset_polyline
+from letfuser_bench.envs.world.semantics import Tag
+from letfuser_bench.envs.world.sidewalks import KERB_HEIGHT, SIDEWALK_WIDTH
+from letfuser_bench.envs.world.signals import LightState
 
 __all__ = ["StaticObject", "LightHead", "Scenery", "build_scenery"]
 
@@ -112,7 +112,8 @@ def _inside_convex(poly: np.ndarray, pts: np.ndarray) -> np.ndarray:
 
 
 def _add_object(builder: MeshBuilder, obj: StaticObject, top: tuple[int, int, int] | None = None) -> None:
-    corners = box_corners_2d(np.array([obj.center]), np.array([obj.length]), np.array([obj.width]), np.array([obj.yaw]))[0]
+    corners = box_corners_2d(np.array([obj.center]), np.array([obj.length]), np.array([obj.width]),
+                             np.array([obj.yaw]))[0]
     builder.add_prism(corners, obj.z0, obj.z1, obj.semantic, obj.color, top)
 
 
@@ -126,7 +127,8 @@ def _dashes(poly: np.ndarray, dash: float, gap: float) -> list[np.ndarray]:
     return out
 
 
-def _ribbon(builder: MeshBuilder, poly: np.ndarray, width: float, z: float, semantic: int, color, layer: int = 0) -> None:
+def _ribbon(builder: MeshBuilder, poly: np.ndarray, width: float, z: float, semantic: int, color,
+            layer: int = 0) -> None:
     if len(poly) < 2:
         return
     left = offset_polyline(poly, -0.5 * width)
@@ -190,7 +192,7 @@ def build_scenery(town) -> Scenery:
             _ribbon(b, resample_polyline(lanes.polyline(c), 2.0), lanes.width[c] + 0.4, 0.0, Tag.ROAD, look.road_color)
         if not j.is_intersection:
             continue
-        for ai, arm in enumerate(j.arms):
+        for arm in j.arms:
             if not arm.in_lanes:
                 continue
             d = arm.direction
@@ -206,12 +208,14 @@ def build_scenery(town) -> Scenery:
             yaw_face = math.atan2(d[1], d[0])  # faces the approaching traffic
             if j.kind == SIGNAL:
                 height = 5.2
-                objects.append(StaticObject("light_pole", Tag.POLE, tuple(side_pt), 0.25, 0.25, 0.0, 0.0, height + 0.4, _POLE))
+                objects.append(StaticObject("light_pole", Tag.POLE, tuple(side_pt), 0.25, 0.25, 0.0, 0.0, height + 0.4,
+                                            _POLE))
                 span_end = arm.point - n * (0.5 * (lo + hi)) + d * 0.8
                 mid = 0.5 * (side_pt + span_end)
                 span = float(np.linalg.norm(span_end - side_pt))
                 objects.append(StaticObject("light_pole", Tag.POLE, tuple(mid), 0.15, span + 0.2,
-                                            math.atan2(d[1], d[0]), height + 0.1, height + 0.3, _POLE, collidable=False))
+                                            math.atan2(d[1], d[0]), height + 0.1, height + 0.3, _POLE,
+                                            collidable=False))
                 head_c = span_end
                 objects.append(StaticObject("light_head", Tag.TRAFFIC_LIGHT, tuple(head_c), 0.35, 0.45, yaw_face,
                                             height - 1.0, height + 0.1, (35, 35, 35), collidable=False))
@@ -219,8 +223,8 @@ def build_scenery(town) -> Scenery:
                 lamps = np.array([[face[0], face[1], height - 0.12 - 0.3 * k] for k in range(3)])
                 heads.append(LightHead(j.id, arm.in_lanes[0], lamps, yaw_face))
                 # a second, low head on the pole for the near lane
-                objects.append(StaticObject("light_head", Tag.TRAFFIC_LIGHT, tuple(side_pt + d * 0.3), 0.3, 0.4, yaw_face,
-                                            2.4, 3.4, (35, 35, 35), collidable=False))
+                objects.append(StaticObject("light_head", Tag.TRAFFIC_LIGHT, tuple(side_pt + d * 0.3), 0.3, 0.4,
+                                            yaw_face, 2.4, 3.4, (35, 35, 35), collidable=False))
                 face2 = side_pt + d * 0.48
                 heads.append(LightHead(j.id, arm.in_lanes[-1],
                                        np.array([[face2[0], face2[1], 3.28 - 0.3 * k] for k in range(3)]), yaw_face))
@@ -288,8 +292,9 @@ def _add_rails(objects: list[StaticObject], centre: np.ndarray, offsets: list[fl
         for k in range(len(line) - 1):
             p, q = line[k], line[k + 1]
             d = q - p
-            objects.append(StaticObject("guard_rail", Tag.GUARD_RAIL, tuple(0.5 * (p + q)), float(np.linalg.norm(d)) + 0.05,
-                                        0.25, math.atan2(d[1], d[0]), 0.3, 0.85, _RAIL))
+            objects.append(StaticObject("guard_rail", Tag.GUARD_RAIL, tuple(0.5 * (p + q)),
+                                        float(np.linalg.norm(d)) + 0.05, 0.25, math.atan2(d[1], d[0]), 0.3, 0.85,
+                                        _RAIL))
 
 
 def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Generator) -> None:
@@ -317,7 +322,8 @@ def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Genera
         while p < blk.loop_length:
             pos, yaw = at(p, 0.5 * SIDEWALK_WIDTH - 0.35)
             if _far_from_corners(pos, blk.outline, corner_keep):
-                objects.append(StaticObject("tree", Tag.VEGETATION, tuple(pos), 0.35, 0.35, yaw, KERB_HEIGHT, 2.6, _TRUNK))
+                objects.append(StaticObject("tree", Tag.VEGETATION, tuple(pos), 0.35, 0.35, yaw, KERB_HEIGHT, 2.6,
+                                            _TRUNK))
             p += look.tree_spacing
     p = rng.uniform(0, look.lamp_spacing)
     while p < blk.loop_length:
@@ -346,8 +352,8 @@ def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Genera
                 corners = box_corners_2d(centre[None], np.array([lot_w]), np.array([depth]), np.array([yaw]))[0]
                 if _inside_convex(inner, corners).all() and not _overlaps(corners, placed) and rng.random() < 0.7:
                     color = tuple(int(v) for v in rng.integers(20, 235, 3))
-                    objects.append(StaticObject("parked_car", Tag.VEHICLE, tuple(centre), lot_w, depth, yaw, 0.0 + KERB_HEIGHT,
-                                                KERB_HEIGHT + 1.45, color))
+                    objects.append(StaticObject("parked_car", Tag.VEHICLE, tuple(centre), lot_w, depth, yaw,
+                                                0.0 + KERB_HEIGHT, KERB_HEIGHT + 1.45, color))
                     placed.append(corners)
                 pos += lot_w + 1.5
                 continue
@@ -359,14 +365,14 @@ def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Genera
                 h = float(rng.uniform(*look.building_height))
                 base = look.building_colors[int(rng.integers(len(look.building_colors)))]
                 color = _shade(base, float(rng.uniform(0.85, 1.1)))
-                objects.append(StaticObject("building", Tag.BUILDING, tuple(centre), lot_w, depth, yaw, KERB_HEIGHT, h, color))
+                objects.append(StaticObject("building", Tag.BUILDING, tuple(centre), lot_w, depth, yaw, KERB_HEIGHT, h,
+                                            color))
                 placed.append(corners)
             pos += lot_w + look.building_gap
 
 
 def _overlaps(corners: np.ndarray, placed: list[np.ndarray]) -> bool:
-    from envs.actors.collision import boxes_overlap
-
+    """Whether rectangle ``corners`` (4, 2) overlaps any of the ``placed`` ones."""
     if not placed:
         return False
     arr = np.array(placed)
@@ -417,5 +423,5 @@ def _fences_and_outer_trees(objects: list[StaticObject], town, rng: np.random.Ge
         near = lanes.lanes_near(p, 12.0)
         if near.size:
             continue
-        objects.append(StaticObject("tree", Tag.VEGETATION, (float(p[0]), float(p[1])), 0.4, 0.4, float(rng.uniform(0, 3)),
-                                    -0.05, 2.8, _TRUNK))
+        objects.append(StaticObject("tree", Tag.VEGETATION, (float(p[0]), float(p[1])), 0.4, 0.4,
+                                    float(rng.uniform(0, 3)), -0.05, 2.8, _TRUNK))

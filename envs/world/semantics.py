@@ -34,7 +34,8 @@ class Tag(IntEnum):
     TERRAIN = 22
 
 
-N_CLASSES: int = 23
+N_CLASSES: int = len(Tag)
+"""Number of semantic tags (23), the depth of the segmentation maps."""
 
 #: (23, 3) uint8 RGB palette, indexed by tag.
 PALETTE: np.ndarray = np.array(

@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from envs.world.lanes import resample_polyline
-from envs.world.network import CROSSWALK_WIDTH, KERB_RADIUS, SIGNAL, STOP, STOP_LINE_GAP, RoadGraph
-from envs.world.town_specs import TownSpec, grid_position
+from letfuser_bench.envs.world.lanes import resample_polyline
+from letfuser_bench.envs.world.network import CROSSWALK_WIDTH, KERB_RADIUS, SIGNAL, STOP, STOP_LINE_GAP, RoadGraph
+from letfuser_bench.envs.world.town_specs import TownSpec, grid_position
 
 __all__ = ["Block", "Crosswalk", "Sidewalks", "build_sidewalks", "SIDEWALK_WIDTH", "KERB_HEIGHT"]
 

@@ -17,7 +17,7 @@ from enum import IntEnum
 
 import numpy as np
 
-from envs.world.network import SIGNAL, RoadGraph
+from letfuser_bench.envs.world.network import SIGNAL, RoadGraph
 
 __all__ = ["LightState", "WalkState", "SignalTiming", "TrafficLights"]
 
@@ -100,7 +100,8 @@ class TrafficLights:
             n = len(approaches)
             durations, states, walk = [], [], []
             for k in range(n):
-                for dur, st in ((t.green, LightState.GREEN), (t.yellow, LightState.YELLOW), (t.all_red, LightState.RED)):
+                for dur, st in ((t.green, LightState.GREEN), (t.yellow, LightState.YELLOW),
+                                (t.all_red, LightState.RED)):
                     row = np.full(n, LightState.RED, np.int8)
                     row[k] = st
                     durations.append(dur)

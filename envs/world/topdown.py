@@ -9,9 +9,9 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from envs.world.geometry import BoxSet, box_corners_2d
-from envs.world.signals import LightState
-from envs.world.town import Town
+from letfuser_bench.envs.world.geometry import BoxSet, box_corners_2d
+from letfuser_bench.envs.world.signals import LightState
+from letfuser_bench.envs.world.town import Town
 
 __all__ = ["TopDownRenderer"]
 
@@ -74,7 +74,8 @@ class TopDownRenderer:
                 color = o.color if o.kind in ("building", "parked_car") else _OBJECT_COLORS[o.kind]
                 cv2.fillConvexPoly(img, self._px(c), tuple(int(v) for v in color), cv2.LINE_AA, sh)
                 if o.kind == "tree":
-                    cv2.circle(img, tuple(self._px(o.center)), int(1.6 * self.ppm * 4), (60, 110, 40), -1, cv2.LINE_AA, sh)
+                    cv2.circle(img, tuple(self._px(o.center)), int(1.6 * self.ppm * 4), (60, 110, 40), -1,
+                               cv2.LINE_AA, sh)
         # lane lines between parallel lanes
         for street in town.graph.streets:
             for ids in (street.lanes_ab, street.lanes_ba):

@@ -4,11 +4,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 
-import numpy as np
-
-from envs.world.network import RoadGraph, build_road_graph
-from envs.world.sidewalks import Sidewalks, build_sidewalks
-from envs.world.town_specs import TOWN_SPECS, TownSpec, town_plan
+from letfuser_bench.envs.world.network import RoadGraph, build_road_graph
+from letfuser_bench.envs.world.sidewalks import Sidewalks, build_sidewalks
+from letfuser_bench.envs.world.town_specs import TOWN_SPECS, TownSpec, town_plan
 
 __all__ = ["Town", "make_town", "TOWN_NAMES", "TRAIN_TOWNS", "EVAL_TOWN"]
 
@@ -24,7 +22,7 @@ class Town:
 
     Attributes:
         spec: the layout parameters.
-        graph: lanes, streets, junctions (highway-env ``PartitionedRoadNetwork`` inside).
+        graph: lanes, streets, junctions (the highway-env ``TownRoadNetwork`` its lane table is compiled from).
         sidewalks: blocks, sidewalk loops and crosswalks.
     """
 
@@ -43,7 +41,7 @@ class Town:
     @cached_property
     def scenery(self):
         """Static objects (buildings, poles, ...) and the render mesh (built on first use)."""
-        from envs.world.scenery import build_scenery
+        from letfuser_bench.envs.world.scenery import build_scenery
 
         return build_scenery(self)
 

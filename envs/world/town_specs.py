@@ -9,12 +9,11 @@ that differ in grid size, block length, lane counts, junction mix and look.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from envs.world.network import DIVERGE, MERGE, SIGNAL, SPLIT, STOP, NodePlan, StreetPlan
+from letfuser_bench.envs.world.network import DIVERGE, MERGE, SIGNAL, SPLIT, STOP, NodePlan, StreetPlan
 
 __all__ = ["TownLook", "TownSpec", "TOWN_SPECS", "town_plan"]
 
@@ -24,7 +23,8 @@ class TownLook:
     """Appearance parameters of a town (colours RGB uint8, heights [m])."""
 
     building_height: tuple[float, float] = (8.0, 30.0)
-    building_colors: tuple[tuple[int, int, int], ...] = ((150, 120, 100), (170, 160, 150), (120, 110, 120), (190, 170, 130))
+    building_colors: tuple[tuple[int, int, int], ...] = ((150, 120, 100), (170, 160, 150), (120, 110, 120),
+                                                         (190, 170, 130))
     road_color: tuple[int, int, int] = (80, 80, 84)
     sidewalk_color: tuple[int, int, int] = (165, 160, 150)
     terrain_color: tuple[int, int, int] = (95, 130, 70)
@@ -203,7 +203,8 @@ def town_plan(spec: TownSpec) -> tuple[list[NodePlan], list[StreetPlan]]:
     return nodes, streets
 
 
-def _add_ring(spec: TownSpec, nodes: list[NodePlan], streets: list[StreetPlan], links: dict[tuple[int, int], str]) -> None:
+def _add_ring(spec: TownSpec, nodes: list[NodePlan], streets: list[StreetPlan],
+              links: dict[tuple[int, int], str]) -> None:
     nc, nr = spec.n_cols, spec.n_rows
     m = spec.highway_margin
     x0, y0 = -m, -m
@@ -232,7 +233,8 @@ def _add_ring(spec: TownSpec, nodes: list[NodePlan], streets: list[StreetPlan], 
         g = np.array(grid_position(spec, i, j))
         o = -np.array(inner[side])
         t = np.array(along[side])
-        h = {"N": np.array([g[0], y0]), "S": np.array([g[0], y1]), "W": np.array([x0, g[1]]), "E": np.array([x1, g[1]])}[side]
+        h = {"N": np.array([g[0], y0]), "S": np.array([g[0], y1]),
+             "W": np.array([x0, g[1]]), "E": np.array([x1, g[1]])}[side]
         grid_node = _node_id(i, j)
         if (side, i if side in "NS" else j) in spec.signal_links:
             hid = f"HX{side}"

@@ -13,15 +13,23 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from envs.actors.collision import CollisionClass
-from envs.simulation import Collision, World
-from envs.world.network import SIGNAL, STOP
-from envs.world.routing import DenseRoute
-from envs.world.signals import LightState
+from letfuser_bench.envs.actors.collision import CollisionClass
+from letfuser_bench.envs.simulation import Collision, World
+from letfuser_bench.envs.world.network import SIGNAL, STOP
+from letfuser_bench.envs.world.routing import DenseRoute
+from letfuser_bench.envs.world.signals import LightState
 from letfuser_bench.scoring.rules import LB1, RuleSet
 from letfuser_bench.scoring.statistics import (
-    ROUTE_TIMEOUT_MESSAGE, Failure, InfractionEvent, InfractionType, blocked_message, collision_message,
-    outside_lanes_message, red_light_message, route_deviation_message, stop_sign_message,
+    ROUTE_TIMEOUT_MESSAGE,
+    Failure,
+    InfractionEvent,
+    InfractionType,
+    blocked_message,
+    collision_message,
+    outside_lanes_message,
+    red_light_message,
+    route_deviation_message,
+    stop_sign_message,
 )
 
 __all__ = ["RouteMonitor", "StopLine"]
@@ -187,7 +195,8 @@ class RouteMonitor:
             if not _segments_cross(self._last_rear, rear, line.a, line.b):
                 continue
             # crossing in the driving direction only
-            lane_dir = self.world.town.lanes.heading(np.array([line.lane]), np.array([self.world.town.lanes.length[line.lane]]))[0]
+            lane_dir = self.world.town.lanes.heading(np.array([line.lane]),
+                                                     np.array([self.world.town.lanes.length[line.lane]]))[0]
             if float(np.dot(rear - self._last_rear, [math.cos(lane_dir), math.sin(lane_dir)])) <= 0:
                 continue
             if lights.lane_state[line.lane] == LightState.RED:
@@ -231,7 +240,8 @@ class RouteMonitor:
     def _outside_lanes(self, pos: np.ndarray, yaw: float, step: float, time: float) -> None:
         L = self.world.town.lanes
         lane, s, lat, dist = L.project(pos)  # nearest lane by distance alone
-        in_junction = lane >= 0 and L.junction[lane] >= 0 and self.world.town.graph.junctions[L.junction[lane]].is_intersection
+        in_junction = (lane >= 0 and L.junction[lane] >= 0
+                       and self.world.town.graph.junctions[L.junction[lane]].is_intersection)
         if in_junction:
             self._was_in_junction = True
             return

@@ -5,19 +5,28 @@ criteria, the route statistics and the results file use. ``RULESETS`` maps a
 rule-set name to its table; :func:`get_ruleset` looks one up by name.
 
 ``"lb1"`` is the CARLA leaderboard 1.0 (the rules of the LeTFuser paper), as
-written in ``/work/shared/specs/leaderboard.md`` and the leaderboard-1.0
-branch of ``carla-simulator/leaderboard`` and ``scenario_runner``. Fields that
+the leaderboard-1.0 branch of ``carla-simulator/leaderboard``
+(``leaderboard/utils/statistics_manager.py``) and ``scenario_runner``
+(``srunner/scenariomanager/scenarioatomics/atomic_criteria.py``) have them. Fields that
 exist only for leaderboard 2.0 (scenario timeout, yield to emergency vehicle,
 minimum speed, the "Perfect" status, collisions ignored while standing still)
 are present with the value that disables them, so a later ``"lb2"`` is one
 more entry in ``RULESETS``, not new code paths in the criteria.
+
+The numbers the environment also needs to end an episode (route timeout,
+collision dedup time, route deviation, blocked ego, completion distance) have
+their one home in :mod:`letfuser_bench.envs.episode`; ``LB1`` takes them from
+``LB1_EPISODE`` and :meth:`RuleSet.episode_thresholds` hands them back to
+``DrivingEnv``.
 
 Units: distances in metres [m], speeds in metres per second [m/s], times in
 simulated seconds [s], angles in degrees [deg], percentages in 0..100.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import asdict, dataclass, fields
+
+from letfuser_bench.envs.episode import LB1_EPISODE, EpisodeThresholds
 
 __all__ = ["RuleSet", "LB1", "RULESETS", "get_ruleset", "DEFAULT_RULESET"]
 
@@ -153,12 +162,15 @@ class RuleSet:
         if self.densify_resolution_m <= 0:
             raise ValueError(f"rule set {self.name!r}: densify_resolution_m must be positive")
 
+    def episode_thresholds(self) -> EpisodeThresholds:
+        """The environment's episode thresholds under this rule set (what ``DrivingEnv(episode=...)`` takes)."""
+        return EpisodeThresholds(**{f.name: getattr(self, f.name) for f in fields(EpisodeThresholds)})
+
     def route_timeout_s(self, route_length_m: float) -> int:
         """Route timeout [s] for a route of ``route_length_m`` [m] (dense length):
-        ``int(0.8 * L + 5)`` in lb1, as leaderboard 1.0's ``_estimate_route_timeout``."""
-        if route_length_m < 0:
-            raise ValueError(f"route length must not be negative, got {route_length_m!r} m")
-        return int(self.timeout_seconds_per_metre * route_length_m + self.timeout_initial_s)
+        ``int(0.8 * L + 5)`` in lb1, as leaderboard 1.0's ``_estimate_route_timeout``
+        (the formula lives in :meth:`EpisodeThresholds.route_timeout_s`)."""
+        return self.episode_thresholds().route_timeout_s(route_length_m)
 
     def penalty_factors(self) -> dict[str, float]:
         """Fixed per-event factors by results-file infraction key (lb2 extras
@@ -207,7 +219,6 @@ LB1 = RuleSet(
     penalty_yield_emergency_vehicle=None,
     min_speed_penalty_weight=None,
     min_speed_checkpoints=0,
-    collision_dedup_time_s=5.0,
     collision_dedup_distance_m=3.0,
     collision_min_ego_speed_mps=0.0,
     red_light_distance_m=15.0,
@@ -215,21 +226,17 @@ LB1 = RuleSet(
     outside_lane_margin_m=1.3,
     wrong_way_heading_deg=150.0,
     wrong_way_heading_after_junction_deg=120.0,
-    route_deviation_max_m=30.0,
     route_deviation_min_m=15.0,
     route_deviation_max_fraction=0.30,
-    route_deviation_window_points=5,
-    blocked_time_s=180.0,
-    blocked_speed_mps=0.1,
-    timeout_seconds_per_metre=0.8,
-    timeout_initial_s=5.0,
     completion_window_points=2,
     completion_min_percentage=99.0,
-    completion_distance_m=10.0,
     densify_resolution_m=1.0,
     per_km_floor_km=0.001,
     std_dev_single_route="NaN",
     perfect_status=False,
+    # route timeout, collision dedup time, route deviation, blocked ego, completion distance:
+    # the environment's episode thresholds, whose one home is envs.episode
+    **asdict(LB1_EPISODE),
 )
 
 RULESETS: dict[str, RuleSet] = {LB1.name: LB1}

@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from agents.base import RoadOption, VehicleControl
-from agents.baselines import (
+from letfuser_bench.agents.base import RoadOption, VehicleControl
+from letfuser_bench.agents.baselines import (
     EARTH_RADIUS_M,
     BlindAgent,
     ConstantAgent,

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-import agents.baselines as baselines
+import letfuser_bench.agents.baselines as baselines
 from letfuser_bench import agent_loader
 from letfuser_bench.agent_loader import (
     AGENT_REGISTRY,
@@ -19,7 +19,7 @@ from letfuser_bench.agent_loader import (
 REPO = Path(__file__).resolve().parents[2]
 
 PLUGIN = '''
-from agents.base import AutonomousAgent, VehicleControl
+from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
 from helper_{tag} import THROTTLE  # a sibling module next to this file
 
 def get_entry_point():
@@ -45,18 +45,18 @@ def write_plugin(directory: Path, tag: str) -> Path:
 def test_registered_names(name, cls):
     resolved = resolve_agent(name)
     assert resolved.cls is cls and resolved.source == "registry"
-    assert resolved.spec == f"agents.baselines:{cls.__name__}"
+    assert resolved.spec == f"letfuser_bench.agents.baselines:{cls.__name__}"
     assert resolve_agent(resolved.spec).spec == resolved.spec  # canonical spec resolves to itself
 
 
 def test_registry_contents():
-    assert AGENT_REGISTRY["expert"] == "agents.expert:ExpertAgent"
-    assert AGENT_REGISTRY["letfuser"] == "agents.letfuser:LeTFuserAgent"
+    assert AGENT_REGISTRY["expert"] == "letfuser_bench.agents.expert:ExpertAgent"
+    assert AGENT_REGISTRY["letfuser"] == "letfuser_bench.agents.letfuser:LeTFuserAgent"
     assert {"still", "constant", "blind"} <= set(AGENT_REGISTRY)
 
 
 def test_module_colon_class():
-    resolved = resolve_agent("agents.baselines:BlindAgent")
+    resolved = resolve_agent("letfuser_bench.agents.baselines:BlindAgent")
     assert resolved.cls is baselines.BlindAgent and resolved.source == "module"
 
 
@@ -86,7 +86,8 @@ def test_relative_path_and_example(monkeypatch):
 
 
 def test_installed_plugin_entry_point(monkeypatch):
-    ep = importlib.metadata.EntryPoint(name="myplug", value="agents.baselines:ConstantAgent", group=ENTRY_POINT_GROUP)
+    ep = importlib.metadata.EntryPoint(name="myplug", value="letfuser_bench.agents.baselines:ConstantAgent",
+                                       group=ENTRY_POINT_GROUP)
 
     def fake_entry_points(**kwargs):
         assert kwargs == {"group": ENTRY_POINT_GROUP}
@@ -95,10 +96,11 @@ def test_installed_plugin_entry_point(monkeypatch):
     monkeypatch.setattr(importlib.metadata, "entry_points", fake_entry_points)
     resolved = resolve_agent("myplug")
     assert resolved.cls is baselines.ConstantAgent and resolved.source == "plugin"
-    assert resolved.spec == "agents.baselines:ConstantAgent"
-    assert available_agents()["myplug"] == "agents.baselines:ConstantAgent"
+    assert resolved.spec == "letfuser_bench.agents.baselines:ConstantAgent"
+    assert available_agents()["myplug"] == "letfuser_bench.agents.baselines:ConstantAgent"
     # a plug-in cannot shadow a built-in name
-    shadow = importlib.metadata.EntryPoint(name="still", value="agents.baselines:ConstantAgent", group=ENTRY_POINT_GROUP)
+    shadow = importlib.metadata.EntryPoint(name="still", value="letfuser_bench.agents.baselines:ConstantAgent",
+                                           group=ENTRY_POINT_GROUP)
     monkeypatch.setattr(importlib.metadata, "entry_points", lambda **kw: [shadow])
     assert resolve_agent("still").cls is baselines.StillAgent
 
@@ -114,10 +116,10 @@ def test_broken_plugin(monkeypatch):
     ("", r"empty agent spec"),
     ("expret", r"unknown agent 'expret'; known names: .*blind.*still"),
     ("no_such_pkg_xyz.mod:Agent", r"no module named 'no_such_pkg_xyz'"),
-    ("agents.baselines:Nope", r"agents.baselines has no class 'Nope'"),
-    ("agents.baselines:gps_to_world", r"is not a class"),
-    ("agents.baselines:1bad", r"'1bad' is not a class name"),
-    ("agents.baselines", r"defines no get_entry_point\(\)"),
+    ("letfuser_bench.agents.baselines:Nope", r"letfuser_bench.agents.baselines has no class 'Nope'"),
+    ("letfuser_bench.agents.baselines:gps_to_world", r"is not a class"),
+    ("letfuser_bench.agents.baselines:1bad", r"'1bad' is not a class name"),
+    ("letfuser_bench.agents.baselines", r"defines no get_entry_point\(\)"),
     ("/definitely/not/here.py", r"no file /definitely/not/here.py"),
     ("some/dir/agent.txt", r"is not a .py file"),
     ("bad-name!", r"neither a module name nor a .py path"),
@@ -149,7 +151,8 @@ def test_bad_files(tmp_path):
 
 def test_registered_agent_that_cannot_import(monkeypatch):
     monkeypatch.setitem(agent_loader.AGENT_REGISTRY, "ghost", "no_such_pkg_xyz.ghost:GhostAgent")
-    with pytest.raises(AgentSpecError, match=r"registered agent 'ghost' \(no_such_pkg_xyz.ghost:GhostAgent\) cannot be imported"):
+    with pytest.raises(AgentSpecError,
+                       match=r"registered agent 'ghost' \(no_such_pkg_xyz.ghost:GhostAgent\) cannot be imported"):
         resolve_agent("ghost")
 
 
@@ -190,7 +193,8 @@ class SensorsRaise(baselines.StillAgent):
 
 def test_instantiate_agent_outcomes():
     ok = instantiate_agent(baselines.BlindAgent, "", sensor_track="lb1")
-    assert ok.ok and isinstance(ok.agent, baselines.BlindAgent) and [s["id"] for s in ok.sensors] == ["gps", "imu", "speed"]
+    assert (ok.ok and isinstance(ok.agent, baselines.BlindAgent)
+            and [s["id"] for s in ok.sensors] == ["gps", "imu", "speed"])
     assert instantiate_agent(baselines.StillAgent).ok
 
     failed = instantiate_agent(FailingSetup, "/x/weights.safetensors")

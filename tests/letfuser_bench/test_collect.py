@@ -1,4 +1,4 @@
-"""Expert data collection: layout, keys, labels, resumability."""
+"""Expert data collection: layout, keys, labels, resumability; the recorder is a callback of the drive loop."""
 from __future__ import annotations
 
 import json
@@ -9,12 +9,14 @@ import cv2
 import numpy as np
 import pytest
 
-from envs.sensors import decode_depth
-from letfuser_bench.collect import CollectJob, _folder, collect_route, lateral_offset, main, route_directions
+from letfuser_bench.collect import main
+from letfuser_bench.envs.sensors import decode_depth
 from letfuser_bench.evaluator import route_seed
-from letfuser_bench.dataset import LeTFuserDataset
-from letfuser_bench.noise import NoiseSchedule
-from routes import ROUTES_DIR
+from letfuser_bench.route_sets import ROUTES_DIR
+from letfuser_bench.training.collection import CollectJob, collect_route, lateral_offset, route_directions
+from letfuser_bench.training.collection import route_folder as _folder
+from letfuser_bench.training.dataset import LeTFuserDataset
+from letfuser_bench.training.noise import NoiseSchedule
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +87,8 @@ def test_noisy_collection_records_recovery_and_the_loader_skips_perturbed_frames
     job = CollectJob(clean_job.route_file, clean_job.route_index, "1WN", str(tmp_path), 0, noise=0.2)
     folder, n, status = collect_route(job)
     folder = Path(folder)
-    assert status == "completed" and folder.name == "town05_1WN_route" + clean_folder.name.split("route")[1] + "_noise20"
+    assert (status == "completed"
+            and folder.name == "town05_1WN_route" + clean_folder.name.split("route")[1] + "_noise20")
     m = _measurements(folder)
     clean = _measurements(clean_folder)
     assert all(abs(r["steer_noise"]) <= 0.6 for r in m) and any(r["steer_noise"] != 0.0 for r in m)
@@ -133,3 +136,61 @@ def test_noisy_and_reseeded_recordings_get_folders_of_their_own() -> None:
     assert _folder(CollectJob(**base, seed=0), "town01", "3").name == "town01_1WN_route3"
     assert _folder(CollectJob(**base, seed=1), "town01", "3").name == "town01_1WN_route3_s1"
     assert _folder(CollectJob(**base, seed=1, noise=0.2), "town01", "3").name == "town01_1WN_route3_s1_noise20"
+
+
+def test_collection_drives_through_the_one_drive_loop(monkeypatch, tmp_path: Path) -> None:
+    """collect_route has no loop of its own: it hands run_route its recorder and the noise hook."""
+    import letfuser_bench.evaluator as evaluator
+    from letfuser_bench.training.noise import SteeringNoise
+
+    seen = {}
+
+    def fake_run_route(job, agent_cls, progress=None, callbacks=(), hooks=()):
+        seen.update(job=job, agent=agent_cls, callbacks=list(callbacks), hooks=list(hooks))
+        for cb in callbacks:
+            cb.on_route_end(evaluator.RouteEnd(job, None, False))
+        return None
+
+    monkeypatch.setattr(evaluator, "run_route", fake_run_route)
+    job = CollectJob(str(ROUTES_DIR / "smoke.xml"), 2, "1WA", str(tmp_path), 3, noise=0.1)
+    folder, n, status = collect_route(job)
+    assert n == 0 and status == "not started" and not (Path(folder) / "done").exists()
+    assert seen["agent"].__name__ == "ExpertAgent"
+    seed = route_seed(3, 2, 1)
+    assert seen["job"].reset_seed == seed and seen["job"].env_seed == seed and seen["job"].lighting == "random"
+    assert seen["job"].density in ("light", "normal", "busy")
+    (hook,) = seen["hooks"]
+    assert isinstance(hook, SteeringNoise) and hook in seen["callbacks"] and hook.seed == seed
+
+
+def test_steering_noise_hook_offsets_only_the_steer_and_holds_it_in_range() -> None:
+    from types import SimpleNamespace
+
+    from letfuser_bench.agents.base import VehicleControl
+    from letfuser_bench.training.noise import SteeringNoise
+
+    hook = SteeringNoise(0.3, seed=5)
+    with pytest.raises(RuntimeError, match="on_route_start"):
+        hook.executed(0, VehicleControl(0.0, 0.5, 0.0))
+    hook.on_route_start(SimpleNamespace(monitor=SimpleNamespace(timeout_s=600.0)))
+    sched = hook.schedule
+    assert sched.bursts == NoiseSchedule(0.3, 5, int(600.0 / 0.05) + 1, 0.05).bursts
+    burst = sched.bursts[0]
+    tick = burst.start + burst.length // 2
+    out = hook.executed(tick, VehicleControl(0.9, 0.4, 0.1))
+    assert out.steer == min(1.0, max(-1.0, 0.9 + sched.offset(tick))) and (out.throttle, out.brake) == (0.4, 0.1)
+    assert hook.executed(0, VehicleControl(-0.2, 0.4, 0.0)).steer == -0.2  # no burst at the start
+    with pytest.raises(ValueError, match="noise share"):
+        SteeringNoise(1.0, seed=0)
+
+
+def test_expert_decision_is_public_and_read_only(clean_route) -> None:
+    from letfuser_bench.agents.expert import ExpertAgent, ExpertDecision
+
+    agent = ExpertAgent("")
+    assert agent.decision is None and agent.route_index == 0
+    with pytest.raises(AttributeError):
+        agent.route_index = 3  # type: ignore[misc]
+    d = ExpertDecision(4.0, False, False, True, False, False, (1.0, 2.0), 0.1)
+    with pytest.raises(AttributeError):
+        d.target_speed = 0.0  # type: ignore[misc]

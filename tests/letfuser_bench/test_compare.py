@@ -2,18 +2,17 @@
 from __future__ import annotations
 
 import dataclasses
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 from letfuser_bench.compare import BadInput, compare_files
 from letfuser_bench.results import ResultsFile, RunIdentity
-from letfuser_bench.scoring.statistics import InfractionEvent, InfractionType as T, build_route_record
+from letfuser_bench.scoring.statistics import InfractionEvent, build_route_record
+from letfuser_bench.scoring.statistics import InfractionType as T
 
 IDENTITY = RunIdentity(route_set="town05_short", route_file_sha256="ab" * 32, scenario="1WN",
-                       agent="agents.baselines:StillAgent", seed=0, repetitions=1)
+                       agent="letfuser_bench.agents.baselines:StillAgent", seed=0, repetitions=1)
 
 
 def _write(path: Path, route_rc: list[tuple[str, float, int]], identity: RunIdentity = IDENTITY) -> Path:
@@ -61,15 +60,28 @@ def test_different_route_files_or_nothing_in_common_are_refused(tmp_path: Path) 
         compare_files(str(a), str(disjoint))
 
 
-def test_cli_prints_the_table_and_exits_2_on_a_bad_file(tmp_path: Path) -> None:
+def test_cli_prints_the_table_and_exits_2_on_a_bad_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from letfuser_bench.compare import main
+
     a = _write(tmp_path / "a.json", [("R0", 100.0, 0), ("R1", 50.0, 0)])
     b = _write(tmp_path / "b.json", [("R0", 100.0, 1), ("R1", 50.0, 0)])
-    res = subprocess.run([sys.executable, "-m", "letfuser_bench.compare", str(a), str(b)], capture_output=True,
-                         text=True)
-    assert res.returncode == 0, res.stderr
-    assert "R0" in res.stdout and "-40.0" in res.stdout and "DS B - A: -20.0" in res.stdout
+    assert main([str(a), str(b)]) == 0
+    out = capsys.readouterr().out
+    assert "R0" in out and "-40.0" in out and "DS B - A: -20.0" in out
     bad = tmp_path / "bad.json"
     bad.write_text("{not json")
-    res = subprocess.run([sys.executable, "-m", "letfuser_bench.compare", str(a), str(bad)], capture_output=True,
-                         text=True)
-    assert res.returncode == 2 and res.stderr.count("\n") == 1 and "bad.json" in res.stderr
+    assert main([str(a), str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "bad.json" in err
+
+
+def test_a_hand_edited_file_is_refused(tmp_path: Path) -> None:
+    import json
+
+    a = _write(tmp_path / "a.json", [("R0", 100.0, 0), ("R1", 50.0, 0)])
+    b = _write(tmp_path / "b.json", [("R0", 100.0, 0), ("R1", 50.0, 0)])
+    data = json.loads(b.read_text())
+    data["_checkpoint"]["records"][1]["scores"]["score_composed"] = 1e9
+    b.write_text(json.dumps(data))
+    with pytest.raises(BadInput, match="record #1"):
+        compare_files(str(a), str(b))

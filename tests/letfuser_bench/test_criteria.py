@@ -6,13 +6,13 @@ import math
 import numpy as np
 import pytest
 
-from envs.actors.collision import CollisionClass
-from envs.actors.ego import EgoState
-from envs.actors.traffic import TrafficDensity
-from envs.simulation import Collision, World
-from envs.world.network import SIGNAL, STOP
-from envs.world.routing import plan_route
-from envs.world.signals import LightState
+from letfuser_bench.envs.actors.collision import CollisionClass
+from letfuser_bench.envs.actors.ego import EgoState
+from letfuser_bench.envs.actors.traffic import TrafficDensity
+from letfuser_bench.envs.simulation import Collision, World
+from letfuser_bench.envs.world.network import SIGNAL, STOP
+from letfuser_bench.envs.world.routing import plan_route
+from letfuser_bench.envs.world.signals import LightState
 from letfuser_bench.scoring.criteria import RouteMonitor
 from letfuser_bench.scoring.statistics import Failure, InfractionType, infraction_penalty
 
@@ -102,7 +102,7 @@ def test_twenty_percent_outside_lanes_gives_0_8() -> None:
 
 
 def test_standing_still_180_s_ends_as_blocked() -> None:
-    from envs.world.routing import random_route
+    from letfuser_bench.envs.world.routing import random_route
 
     w = World("town05", NONE, seed=0)
     route = random_route(w.town, np.random.default_rng(0), 300.0, 400.0)

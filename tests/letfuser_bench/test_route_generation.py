@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from letfuser_bench import route_generation as rg
+from letfuser_bench.route_sets import ROUTES_DIR
 from letfuser_bench.routes import RouteDefinition, parse_route_file, plan
 from letfuser_bench.scoring.statistics import STATUS_COMPLETED
-from routes import ROUTES_DIR
 
 
 def _verification() -> dict:

@@ -7,8 +7,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from envs.world.routing import CHANGELANELEFT, CHANGELANERIGHT, LANEFOLLOW, LEFT, RIGHT, STRAIGHT, downsample_indices
-from envs.world.town import make_town
+from letfuser_bench.envs.world.routing import (
+    CHANGELANELEFT,
+    CHANGELANERIGHT,
+    LANEFOLLOW,
+    LEFT,
+    RIGHT,
+    STRAIGHT,
+    downsample_indices,
+)
+from letfuser_bench.envs.world.town import make_town
 from letfuser_bench.evaluator import global_plans
 from letfuser_bench.routes import RouteFileError, load_route_set, parse_route_file, plan
 
@@ -96,7 +104,8 @@ GOOD_WP = '<waypoint x="111.75" y="322.58" z="0"/><waypoint x="111.75" y="250.0"
     ('<routes><route id="0" town="Town05"><waypoint x="55" y="55"/><waypoint x="108.25" y="250"/></route></routes>',
      "from the nearest lane"),
     ('<routes><route id="0" town="Town05">' + GOOD_WP +
-     '<scenarios><scenario name="a" type="S42"><trigger_point x="111.75" y="300"/></scenario></scenarios></route></routes>',
+     '<scenarios><scenario name="a" type="S42"><trigger_point x="111.75" y="300"/></scenario></scenarios>'
+     '</route></routes>',
      "unknown scenario type"),
     ('<routes><route id="0" town="Town05">' + GOOD_WP +
      '<scenarios><scenario name="a" type="S2"><trigger_point x="400" y="300"/></scenario></scenarios></route></routes>',
@@ -126,3 +135,59 @@ def test_scenario_aliases_and_trigger_placement(tmp_path: Path) -> None:
     p = plan(d, f)
     assert p.events[0].type == "S2"
     assert np.linalg.norm(p.dense.points[p.events[0].trigger] - [111.75, 300.0]) < 1.0
+
+
+@pytest.mark.parametrize("waypoints, keypoint", [
+    ('<waypoint x="221.75" y="448.806"/><waypoint x="221.75" y="448.806"/>', 1),    # every keypoint the same
+    ('<waypoint x="221.75" y="448.806"/><waypoint x="221.75" y="400"/><waypoint x="221.75" y="400.05"/>', 2),
+])
+def test_coincident_keypoints_are_refused_naming_route_and_keypoint(tmp_path: Path, waypoints: str,
+                                                                    keypoint: int) -> None:
+    f = _write(tmp_path, f'<routes><route id="r9" town="Town05">{waypoints}</route></routes>')
+    with pytest.raises(RouteFileError) as e:
+        parse_route_file(f)
+    msg = str(e.value)
+    assert str(f) in msg and "route r9" in msg and f"keypoint {keypoint} " in msg and "coincides" in msg
+
+
+def test_a_loop_back_to_the_first_keypoint_is_not_coincident(tmp_path: Path) -> None:
+    f = _write(tmp_path, '<routes><route id="0" town="Town05"><waypoint x="221.75" y="448.806"/>'
+                         '<waypoint x="221.75" y="344.626"/><waypoint x="221.75" y="448.806"/></route></routes>')
+    (d,) = parse_route_file(f)
+    assert d.keypoints.shape == (3, 2)
+
+
+@pytest.mark.parametrize("encoding", ["utf-16", "utf-16-be", "utf-8"])
+def test_dtd_and_entities_are_refused_in_every_encoding(tmp_path: Path, encoding: str) -> None:
+    header = f'<?xml version="1.0" encoding="{encoding.upper()}"?>'
+    body = (header + '<!DOCTYPE r [<!ENTITY a "expanded">]><routes><route id="&a;" town="Town05">'
+            '<waypoint x="221.75" y="448.806"/><waypoint x="221.75" y="344.626"/></route></routes>')
+    f = tmp_path / "r.xml"
+    f.write_bytes(body.encode(encoding) if encoding != "utf-16" else body.encode("utf-16"))
+    with pytest.raises(RouteFileError) as e:
+        parse_route_file(f)
+    # UTF-16 without a byte-order mark cannot be decoded at all: refused before any DTD is read
+    assert ("DTD" if encoding != "utf-16-be" else "save it as UTF-8") in str(e.value)
+    assert "expanded" not in str(e.value)
+
+
+def test_external_entities_are_refused(tmp_path: Path) -> None:
+    secret = tmp_path / "secret.txt"
+    secret.write_text("s3cret")
+    f = _write(tmp_path, f'<?xml version="1.0"?><!DOCTYPE r [<!ENTITY x SYSTEM "file://{secret}">]>'
+                         '<routes><route id="&x;" town="Town05"/></routes>')
+    with pytest.raises(RouteFileError) as e:
+        parse_route_file(f)
+    assert "s3cret" not in str(e.value)
+
+
+def test_route_parsing_uses_defusedxml_only() -> None:
+    """Every parse goes through defusedxml: the module never calls the stdlib parser."""
+    import inspect
+    import re
+
+    import letfuser_bench.routes as routes
+
+    src = inspect.getsource(routes)
+    assert not re.search(r"(?<!Safe)ET\.(fromstring|parse|XML|iterparse|XMLParser)\b", src)
+    assert "SafeET.fromstring" in src

@@ -1,4 +1,5 @@
-"""End to end through the CLI on the smoke route set."""
+"""Through the CLI on the smoke route set: bad input in-process (``main([...])``), drives end to end
+in a process of their own (marked ``e2e``)."""
 from __future__ import annotations
 
 import json
@@ -18,6 +19,9 @@ ENV = dict(os.environ, SDL_VIDEODRIVER="dummy")
 def _cli(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "letfuser_bench.run", *args, "--quiet"], capture_output=True,
                           text=True, timeout=timeout, env=ENV)
+
+
+pytestmark = pytest.mark.e2e
 
 
 def _records(path: Path) -> list[dict]:
@@ -76,7 +80,7 @@ def test_a_torch_agent_gets_the_same_threads_whatever_the_workers(tmp_path: Path
     plugin = tmp_path / "threads_agent.py"
     plugin.write_text(textwrap.dedent('''
         import torch
-        from agents.base import AutonomousAgent, VehicleControl
+        from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
 
         class ThreadsAgent(AutonomousAgent):
             def run_step(self, input_data, timestamp):
@@ -142,7 +146,7 @@ def test_crashing_plugin_outside_the_repository(tmp_path: Path) -> None:
     plugin = tmp_path / "elsewhere" / "crashy.py"
     plugin.parent.mkdir()
     plugin.write_text(textwrap.dedent('''
-        from agents.base import AutonomousAgent, VehicleControl
+        from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
 
         def get_entry_point():
             return "Crashy"
@@ -181,7 +185,7 @@ def test_resume_refuses_a_file_made_with_other_weights_or_config(tmp_path: Path)
     plugin.write_text(textwrap.dedent('''
         import json
         from pathlib import Path
-        from agents.base import AutonomousAgent, VehicleControl
+        from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
 
         class Weighted(AutonomousAgent):
             def setup(self, path_to_conf_file):
@@ -222,7 +226,7 @@ def test_resume_refuses_a_file_made_with_other_weights_or_config(tmp_path: Path)
 def test_nan_control_is_recorded_as_an_agent_error(tmp_path: Path) -> None:
     plugin = tmp_path / "nan_agent.py"
     plugin.write_text(textwrap.dedent('''
-        from agents.base import AutonomousAgent, VehicleControl
+        from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
 
         class NaNAgent(AutonomousAgent):
             def run_step(self, input_data, timestamp):
@@ -245,34 +249,11 @@ def test_still_agent_times_out_with_zero_completion(tmp_path: Path) -> None:
     assert rec["scores"]["score_route"] == 0.0 and rec["scores"]["score_composed"] == 0.0
 
 
-@pytest.mark.parametrize("args, needle", [
-    (["--scenario", "1WX"], "1WN"),
-    (["--scenario", "1WN", "--routes", "nowhere_at_all"], "smoke"),
-    (["--scenario", "1WN", "--agent", "no_such_agent"], "expert"),
-    (["--scenario", "1WN", "--agent", "/tmp/definitely/missing.py"], "missing.py"),
-    (["--scenario", "1WN", "--seed", "-3"], "--seed"),
-    (["--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0-9"], "routes-subset"),
-])
-def test_bad_input_exits_2_with_one_clear_line(args: list[str], needle: str, tmp_path: Path) -> None:
-    res = _cli(*args, "--results", str(tmp_path / "x.json"), timeout=120)
-    assert res.returncode == 2
-    lines = [l for l in res.stderr.strip().splitlines() if l.strip()]
-    assert len(lines) == 1 and needle in lines[0], res.stderr
-    assert not (tmp_path / "x.json").exists(), "nothing half written"
-
-
-def test_bad_route_file_names_the_problem(tmp_path: Path) -> None:
-    bad = tmp_path / "bad.xml"
-    bad.write_text('<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "aaaa">]><routes></routes>')
-    res = _cli("--scenario", "1WN", "--routes", str(bad), "--results", str(tmp_path / "x.json"), timeout=120)
-    assert res.returncode == 2 and "entity" in res.stderr.lower()
-
-
 def test_slow_run_step_hits_the_agent_timeout(tmp_path: Path) -> None:
     plugin = tmp_path / "slow.py"
     plugin.write_text(textwrap.dedent('''
         import time
-        from agents.base import AutonomousAgent, VehicleControl
+        from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
 
         class Slow(AutonomousAgent):
             def setup(self, path_to_conf_file):
@@ -301,12 +282,19 @@ def test_record_writes_one_video_per_route(tmp_path: Path) -> None:
     assert res.returncode == 0, res.stderr
     files = list(videos.glob("*.mp4"))
     assert len(files) == 1 and files[0].stat().st_size > 10_000
+    assert not list(videos.glob("*.part.*"))
     import cv2
 
     cap = cv2.VideoCapture(str(files[0]))
     ok, frame = cap.read()
     assert ok and frame.shape[1] >= 1000
     assert cap.get(cv2.CAP_PROP_FRAME_COUNT) > 100
+    # what browsers, GitHub and Jupyter play: H.264 in yuv420p
+    import imageio_ffmpeg
+
+    probe = subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-hide_banner", "-i", str(files[0])],
+                           capture_output=True, text=True).stderr
+    assert "Video: h264" in probe and "yuv420p" in probe, probe
 
 
 def test_default_agent_is_the_shipped_letfuser_and_drives_a_smoke_route(tmp_path: Path) -> None:
@@ -322,8 +310,8 @@ def test_default_agent_is_the_shipped_letfuser_and_drives_a_smoke_route(tmp_path
     assert res.returncode == 0, res.stderr
     data = json.loads(out.read_text())
     assert data["entry_status"] in ("Finished", "Finished with agent errors")  # a timeout counts as the latter
-    assert data["_letfuser_bench"]["identity"]["agent"] == "agents.letfuser:LeTFuserAgent"
-    from agents.letfuser import LeTFuserAgent
+    assert data["_letfuser_bench"]["identity"]["agent"] == "letfuser_bench.agents.letfuser:LeTFuserAgent"
+    from letfuser_bench.agents.letfuser import LeTFuserAgent
     from letfuser_bench.run import agent_fingerprint
 
     # no --agent-config: the identity still pins the shipped weights, through the agent's fingerprint
@@ -334,31 +322,13 @@ def test_default_agent_is_the_shipped_letfuser_and_drives_a_smoke_route(tmp_path
     assert rec["scores"]["score_route"] > 0.0, "the trained agent moves along the route"
 
 
-@pytest.mark.parametrize("content, needle", [(None, "not found"), (b"\x00not a safetensors file", "weights file")])
-def test_missing_or_corrupt_weights_exit_2_naming_the_file_and_how_to_train(
-        content: bytes | None, needle: str, tmp_path: Path) -> None:
-    weights = tmp_path / "w.safetensors"
-    if content is not None:
-        weights.write_bytes(content)
-    config = tmp_path / "agent.json"
-    config.write_text(json.dumps({"model": "lite", "weights": str(weights)}))
-    out = tmp_path / "x.json"
-    res = _cli("--scenario", "1WN", "--routes", "smoke", "--agent", "letfuser", "--agent-config", str(config),
-               "--results", str(out), timeout=120)
-    assert res.returncode == 2
-    lines = [l for l in res.stderr.strip().splitlines() if l.strip()]
-    assert len(lines) == 1 and str(weights) in lines[0] and needle in lines[0], res.stderr
-    assert "python -m letfuser_bench.train" in lines[0]
-    assert not out.exists()
-
-
 def test_torch_agent_with_threads_in_two_workers_does_not_hang(tmp_path: Path) -> None:
     """The up-front agent check must not leave torch's OpenMP pool in the parent: forked
     workers that then run multi-threaded torch work would hang forever."""
     plugin = tmp_path / "torch_agent.py"
     plugin.write_text(textwrap.dedent('''
         import torch
-        from agents.base import AutonomousAgent, VehicleControl
+        from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
 
         class TorchAgent(AutonomousAgent):
             def setup(self, path_to_conf_file):
@@ -375,3 +345,50 @@ def test_torch_agent_with_threads_in_two_workers_does_not_hang(tmp_path: Path) -
     assert res.returncode == 0, res.stderr
     statuses = [r["status"] for r in json.loads(out.read_text())["_checkpoint"]["records"]]
     assert len(statuses) == 2 and "Failed - Agent couldn't be set up" not in statuses
+
+
+def test_shards_merge_into_the_file_of_the_whole_run(expert_smoke: Path, tmp_path: Path) -> None:
+    """`--shard K/N` on separate machines, then `merge`: the file a single run writes."""
+    parts = []
+    for k in (0, 1):
+        part = tmp_path / f"shard{k}.json"
+        res = _cli("--scenario", "1WN", "--routes", "smoke", "--agent", "expert", "--shard", f"{k}/2",
+                   "--results", str(part))
+        assert res.returncode == 0, res.stderr
+        parts.append(part)
+    assert [r["route_id"] for r in _records(parts[0])] == ["RouteScenario_0", "RouteScenario_2"]
+    joined = tmp_path / "joined.json"
+    res = subprocess.run([sys.executable, "-m", "letfuser_bench.merge", *map(str, parts), "-o", str(joined)],
+                         capture_output=True, text=True, env=ENV, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert _strip(json.loads(joined.read_text())) == _strip(json.loads(expert_smoke.read_text()))
+
+
+def test_an_agent_that_changes_folder_moves_no_output(tmp_path: Path) -> None:
+    """Every output path is resolved before the agent is loaded: an agent that `chdir`s
+    leaves the results file and the videos where the command line named them."""
+    plugin = tmp_path / "wanderer.py"
+    plugin.write_text(textwrap.dedent('''
+        import os
+        from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
+
+        class Wanderer(AutonomousAgent):
+            def setup(self, path_to_conf_file):
+                os.makedirs("/tmp/letfuser_wanderer", exist_ok=True)
+                os.chdir("/tmp/letfuser_wanderer")
+
+            def run_step(self, input_data, timestamp):
+                return VehicleControl(brake=1.0)
+    '''))
+    route = tmp_path / "short.xml"
+    route.write_text('<routes><route id="0" town="Town05">'
+                     '<waypoint x="221.750" y="448.806" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />'
+                     '<waypoint x="221.750" y="438.806" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />'
+                     '</route></routes>')
+    res = subprocess.run([sys.executable, "-m", "letfuser_bench.run", "--scenario", "1WN", "--routes", str(route),
+                          "--agent", f"{plugin}:Wanderer", "--results", "out/run.json", "--record", "videos",
+                          "--quiet"], capture_output=True, text=True, timeout=300, env=ENV, cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert len(_records(tmp_path / "out" / "run.json")) == 1
+    assert len(list((tmp_path / "videos").glob("*.mp4"))) == 1
+    assert str(tmp_path / "out" / "run.json") in res.stdout

@@ -14,7 +14,8 @@ def test_lb1_numbers_match_the_spec():
     assert r.outside_lanes_penalised
     assert (r.collision_dedup_time_s, r.collision_dedup_distance_m) == (5.0, 3.0)
     assert r.red_light_distance_m == 15.0 and r.stop_speed_mps == 0.1
-    assert (r.outside_lane_margin_m, r.wrong_way_heading_deg, r.wrong_way_heading_after_junction_deg) == (1.3, 150.0, 120.0)
+    assert (r.outside_lane_margin_m, r.wrong_way_heading_deg,
+            r.wrong_way_heading_after_junction_deg) == (1.3, 150.0, 120.0)
     assert (r.route_deviation_max_m, r.route_deviation_min_m, r.route_deviation_max_fraction) == (30.0, 15.0, 0.30)
     assert (r.blocked_time_s, r.blocked_speed_mps) == (180.0, 0.1)
     assert (r.completion_window_points, r.completion_min_percentage, r.completion_distance_m) == (2, 99.0, 10.0)
@@ -63,3 +64,14 @@ def test_ruleset_is_frozen_and_validated():
     with pytest.raises(ValueError, match="blocked_time_s"):
         dataclasses.replace(LB1, blocked_time_s=-1.0)
     assert isinstance(LB1, RuleSet)
+
+
+def test_episode_thresholds_come_from_envs_episode():
+    from letfuser_bench.envs.episode import LB1_EPISODE, EpisodeThresholds
+
+    assert LB1.episode_thresholds() == LB1_EPISODE
+    for f in dataclasses.fields(EpisodeThresholds):
+        assert getattr(LB1, f.name) == getattr(LB1_EPISODE, f.name), f.name
+    other = dataclasses.replace(LB1, name="x", blocked_time_s=60.0, timeout_initial_s=10.0)
+    assert other.episode_thresholds() == dataclasses.replace(LB1_EPISODE, blocked_time_s=60.0, timeout_initial_s=10.0)
+    assert other.route_timeout_s(100.0) == 90

@@ -1,7 +1,7 @@
 """Sensor-list validation (leaderboard 1.0 limits, the relaxed 'letfuser' track)."""
 import pytest
 
-from agents.base import Track
+from letfuser_bench.agents.base import Track
 from letfuser_bench.sensor_limits import (
     SENSOR_TRACKS,
     InvalidSensorsError,
@@ -75,7 +75,8 @@ def test_one_of_each_other_type(extra, pattern):
     (cam("front", yaw=True), r"field 'yaw' must be a finite number \[deg\]"),
     (cam("front", z=float("nan")), r"field 'z' must be a finite number"),
     (cam(""), r"sensor #0 .*field 'id' must be a non-empty string"),
-    ({"type": "sensor.other.radar", "id": "radar", "x": 0, "y": 0, "z": 0}, r"sensor 'radar' .*'sensor.other.radar' is not allowed"),
+    ({"type": "sensor.other.radar", "id": "radar", "x": 0, "y": 0, "z": 0},
+     r"sensor 'radar' .*'sensor.other.radar' is not allowed"),
     ({"type": "sensor.opendrive_map", "id": "hd", "reading_frequency": 1}, r"not allowed"),
     ({"id": "nothing"}, r"sensor 'nothing': field 'type' None is not allowed"),
     ("a string", r"sensor #0: must be a dict"),
@@ -105,3 +106,18 @@ def test_agent_track_and_unknown_track():
 def test_icons():
     assert sensor_icons([cam("a"), cam("b", "depth"), LIDAR, GNSS, IMU, SPEED]) == [
         "carla_camera", "carla_camera", "carla_lidar", "carla_gnss", "carla_imu", "carla_speedometer"]
+
+
+@pytest.mark.parametrize("sensor, needle", [
+    ({"type": "sensor.camera.rgb", "id": "huge", "x": 1.3, "y": 0.0, "z": 2.3, "roll": 0.0, "pitch": 0.0,
+      "yaw": 0.0, "width": 20000, "height": 20000, "fov": 90}, "width"),
+    ({"type": "sensor.lidar.ray_cast", "id": "dense", "x": 0.0, "y": 0.0, "z": 2.5, "roll": 0.0, "pitch": 0.0,
+      "yaw": 0.0, "channels": 100000}, "channels"),
+    ({"type": "sensor.lidar.ray_cast", "id": "fast", "x": 0.0, "y": 0.0, "z": 2.5, "roll": 0.0, "pitch": 0.0,
+      "yaw": 0.0, "points_per_second": 10 ** 9}, "points_per_second"),
+])
+def test_sensors_the_simulator_cannot_render_are_invalid_not_a_crash(sensor: dict, needle: str) -> None:
+    """A 20000×20000 camera or a 100,000-channel lidar is the agent's invalid sensor list
+    (the run is Rejected, exit 2), not a simulator crash retried on every --resume."""
+    with pytest.raises(InvalidSensorsError, match=needle):
+        validate_sensors([sensor], "lb1")

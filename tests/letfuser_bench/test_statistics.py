@@ -10,7 +10,6 @@ from letfuser_bench.scoring.statistics import (
     ROUTE_STATUSES,
     Failure,
     InfractionEvent,
-    InfractionType as T,
     build_global_record,
     build_route_record,
     collision_message,
@@ -22,6 +21,7 @@ from letfuser_bench.scoring.statistics import (
     red_light_message,
     route_status,
 )
+from letfuser_bench.scoring.statistics import InfractionType as T
 
 
 def ev(kind, pct=None):

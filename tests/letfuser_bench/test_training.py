@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 import torch
 
-from letfuser_bench.collect import CollectJob, collect_route
-from letfuser_bench.dataset import LeTFuserDataset, route_folders, to_code_frame
-from letfuser_bench.losses import INITIAL_WEIGHTS, TASKS, TaskWeighting, task_losses
-from routes import ROUTES_DIR
+from letfuser_bench.route_sets import ROUTES_DIR
+from letfuser_bench.training.collection import CollectJob, collect_route
+from letfuser_bench.training.dataset import LeTFuserDataset, route_folders, to_code_frame
+from letfuser_bench.training.losses import INITIAL_WEIGHTS, TASKS, TaskWeighting, task_losses
 
 
 @pytest.fixture(scope="module")
@@ -98,7 +98,7 @@ def test_mgn_as_coded_barely_moves_the_weights_but_gradnorm_does() -> None:
 def test_one_step_lowers_the_loss_on_a_fixed_batch(tiny_set: Path, config: str) -> None:
     from torch.utils.data import DataLoader
 
-    from agents.letfuser import build_model
+    from letfuser_bench.agents.letfuser import build_model
 
     torch.manual_seed(0)
     ds = LeTFuserDataset(route_folders(tiny_set))
@@ -145,7 +145,7 @@ def test_segmentation_loss_equals_bce_plus_dice_on_the_one_hot_map(twice: bool) 
     """The fast loss (no one-hot map, hand-written backward) has the paper's value and gradient."""
     import torch.nn.functional as F
 
-    from letfuser_bench.losses import dice_loss, segmentation_loss
+    from letfuser_bench.training.losses import dice_loss, segmentation_loss
 
     torch.manual_seed(0)
     p = torch.rand(2, 23, 6, 10, dtype=torch.float64)
@@ -169,7 +169,7 @@ def test_numba_segmentation_loss_matches_the_paper_loss_and_the_thread_count_doe
     and gradient, the torch ops' to float32 rounding, and the same bits on 1, 2 or 3 threads."""
     import torch.nn.functional as F
 
-    from letfuser_bench.losses import dice_loss, segmentation_loss
+    from letfuser_bench.training.losses import dice_loss, segmentation_loss
 
     torch.manual_seed(1)
     p = torch.rand(3, 23, 7, 11)
@@ -204,11 +204,12 @@ def test_numba_segmentation_loss_matches_the_paper_loss_and_the_thread_count_doe
         v, g = run("numba", threads)
         assert v == value and torch.equal(g, grad), threads
     assert float(segmentation_loss(p, labels).detach()) == value  # auto picks numba for float32 CPU scores
-    from letfuser_bench.losses import segmentation_bce, segmentation_bce_total
+    from letfuser_bench.training.losses import segmentation_bce, segmentation_bce_total
 
     bce = float(segmentation_bce(p.double().clamp(lo, hi), labels)[0].sum())  # validation's BCE_SEG sum
     assert segmentation_bce_total(p, labels) == pytest.approx(bce, rel=1e-9)
-    assert segmentation_bce_total(p.double(), labels) == pytest.approx(float(segmentation_bce(p.double(), labels)[0].sum()))
+    assert segmentation_bce_total(p.double(), labels) == pytest.approx(
+        float(segmentation_bce(p.double(), labels)[0].sum()))
     with pytest.raises(ValueError, match="float32 CPU scores"):
         segmentation_loss(p.double(), labels, backend="numba")
     with pytest.raises(ValueError, match="auto, numba, torch"):
@@ -219,7 +220,7 @@ def test_numba_segmentation_loss_keeps_a_weighted_gradient_in_the_graph() -> Non
     """GradNorm differentiates ‖∂(w·L)/∂θ‖ by the task weight w (create_graph): the numba backward
     must keep w in that graph as the torch one does, or the segmentation weight never moves. NaN
     scores keep a NaN gradient on both paths, and an empty batch takes the torch path."""
-    from letfuser_bench.losses import segmentation_loss
+    from letfuser_bench.training.losses import segmentation_loss
 
     torch.manual_seed(2)
     p = torch.rand(2, 23, 5, 7)
@@ -258,7 +259,7 @@ def test_routes_the_expert_did_not_complete_are_left_out(tiny_set: Path, tmp_pat
 
 def test_resumed_training_equals_an_uninterrupted_run(tiny_set: Path, tmp_path: Path) -> None:
     """Epochs of random draws (--epoch-frames), a validation subset, and resume bit for bit."""
-    from agents.letfuser import build_model, load_weights
+    from letfuser_bench.agents.letfuser import build_model, load_weights
     from letfuser_bench.train import main
 
     common = ["--config", "lite", "--data", str(tiny_set), "--batch-size", "2", "--epoch-frames", "4",
@@ -299,7 +300,7 @@ def _measurement_folder(root: Path, track: list[tuple[float, float]], thetas: li
 
 def test_frame_kinds_tell_waiting_from_starting(tmp_path: Path) -> None:
     """Standing frames are "starting" exactly when the last label frame lies ≥ 0.5 m away."""
-    from letfuser_bench.dataset import FRAME_KINDS
+    from letfuser_bench.training.dataset import FRAME_KINDS
 
     #          0 stand     1 stand     2 stand     3 stand     4 moving    5 moving    6 moving
     track = [(0.0, 0.0), (0.0, 0.0), (0.0, 0.05), (0.0, 0.0), (0.1, 0.3), (0.6, 1.2), (1.5, 2.0),
@@ -313,181 +314,77 @@ def test_frame_kinds_tell_waiting_from_starting(tmp_path: Path) -> None:
     # --max-frames trains on a Subset: its kinds follow the subset's order
     from torch.utils.data import Subset
 
-    from letfuser_bench.train import dataset_kinds
+    from letfuser_bench.training.sampling import dataset_kinds
 
     assert dataset_kinds(Subset(ds, [3, 0, 6, 2])).tolist() == [2, 1, 0, 2]
 
 
-def test_frame_flags_mark_light_stops_and_turns(tmp_path: Path) -> None:
-    """``light``: a light hazard in the frame or within its 3 label frames (the approach counts);
-    ``turn``: the heading 3 frames on differs by 15° or more, either way and across ±π."""
-    from letfuser_bench.train import dataset_flags
-
-    track = [(float(k), 2.0) for k in range(10)]
-    deg = math.radians
-    #         0    1    2    3    4     5          6          7          8          9
-    thetas = [0.0, 0.0, 0.0, 0.0, 0.0, deg(14.0), deg(-15.5), deg(175), deg(175), deg(-170)]
-    light = [False, False, False, False, False, False, True, False, False, False]
-    ds = LeTFuserDataset([_measurement_folder(tmp_path, track, thetas, light)])
-    flags = ds.frame_flags()
-    # 7 items (frames 0..6); frame k looks at frames k..k+3
-    assert flags["light"].tolist() == [False, False, False, True, True, True, True]
-    # heading k+3 − k: 0, 0, 14°, −15.5°, 175°, 161°, −154.5° (frame 9 − 6 across ±π)
-    assert flags["turn"].tolist() == [False, False, False, True, True, True, True]
-    from torch.utils.data import Subset
-
-    sub = dataset_flags(Subset(ds, [6, 0, 3]))
-    assert sub["light"].tolist() == [True, False, True] and sub["turn"].tolist() == [True, False, True]
-
-
-def test_red_start_marks_move_offs_that_still_show_a_red_light(tmp_path: Path) -> None:
-    """``red_start``: standing, the labels move off (last label frame ≥ 0.5 m away), and the
-    frame's own light is red (2) or yellow (1); a green (0) or no light (3) move-off is not one,
-    and neither is a red frame whose labels stay put or one that already rolls."""
-    #          0 red wait  1 red       2 yellow    3 green     4 no light  5 red, moving
-    track = [(0.0, 0.0), (0.0, 0.0), (0.0, 0.05), (0.0, 0.0), (0.1, 0.0), (0.6, 1.2), (1.5, 2.0),
-             (2.9, 2.8), (4.8, 3.6)]
-    states = [2, 2, 1, 0, 3, 2, 0, 0, 0]
-    ds = LeTFuserDataset([_measurement_folder(tmp_path, track, states=states)])
-    # frame k's last label is frame k + 3: x 0.0 (0 waits), 0.1 (1 waits: 0.1 m), then 0.6, 1.5, 2.9 m
-    assert ds.frame_kinds().tolist() == [1, 1, 2, 2, 2, 0]
-    assert ds.frame_flags()["red_start"].tolist() == [False, False, True, False, False, False]
-
-
-def test_bend_marks_moving_frames_whose_target_lies_aside_while_the_expert_keeps_straight(tmp_path: Path) -> None:
-    """``bend``: moving, the target point 15° or more off the heading (either side, or behind),
-    and the heading 3 frames on within 5°; a turn, a stand or a target nearly ahead is not one."""
-    deg = math.radians
-    track = [(float(k), 2.0) for k in range(9)]
-    track[4] = (4.0, 0.05)  # standing
-    thetas = [0.0] * 9
-    thetas[8] = deg(6.0)  # frame 5 ends its label horizon 6° off: not straight
-    #   0: 28° right (route 3's)  1: 14° left     2: 20° left      3: behind       4: standing
-    #   5: 30° right, turning     6: straight ahead (frames 7, 8 are label frames only)
-    targets = [(42.0, 22.7), (40.0, -10.0), (20.0, -7.3), (-5.0, 1.0), (40.0, 22.0), (40.0, 23.0), (30.0, 0.0),
-               (30.0, 0.0), (30.0, 0.0)]
-    ds = LeTFuserDataset([_measurement_folder(tmp_path, track, thetas, targets=targets)])
-    assert ds.frame_flags()["bend"].tolist() == [True, False, True, True, False, False]
-    from letfuser_bench.dataset import FRAME_FLAGS
-
-    assert set(ds.frame_flags()) == set(FRAME_FLAGS)
-
-
-def test_draw_weights_multiply_kind_and_flag_weights() -> None:
-    from letfuser_bench.train import draw_weights
-
-    kinds = np.array([0, 1, 2, 0, 2])
-    flags = {"light": np.array([False, True, False, True, True]), "turn": np.array([True, False, False, True, False]),
-             "red_start": np.array([False, False, False, False, True]),
-             "bend": np.array([False, False, True, False, False])}
-    assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0).tolist() == [3.0, 1.0, 4.0, 6.0, 8.0]
-    assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0, 0.0).tolist() == [3.0, 1.0, 4.0, 6.0, 0.0]
-    assert draw_weights(kinds, flags, 0.5, 4.0, 2.0, 3.0, 1.0, 5.0).tolist() == [3.0, 1.0, 20.0, 6.0, 8.0]
-    assert draw_weights(kinds, flags).tolist() == [1.0] * 5
-
-
 def test_weighted_epoch_draw_follows_the_kind_weights() -> None:
-    from letfuser_bench.train import draw_weights, epoch_sampler
+    from letfuser_bench.training.sampling import epoch_sampler, kind_sampling_weights
 
     kinds = np.array([0] * 80 + [1] * 15 + [2] * 5)
-    no_flags = {name: np.zeros(100, dtype=bool) for name in ("light", "turn", "red_start", "bend")}
     gen = torch.Generator()
     gen.manual_seed(3)
-    plain = list(epoch_sampler(draw_weights(kinds, no_flags), 50, gen))
+    plain = list(epoch_sampler(kind_sampling_weights(kinds, 1.0, 1.0), 50, gen))
     assert len(plain) == len(set(plain)) == 50  # as recorded: a draw without replacement
     gen.manual_seed(3)
-    weights = draw_weights(kinds, no_flags, 0.5, 4.0)
+    weights = kind_sampling_weights(kinds, 0.5, 4.0)
+    assert weights[[0, 80, 95]].tolist() == [1.0, 0.5, 4.0]
     drawn = kinds[list(epoch_sampler(weights, 40000, gen))]
     expected = np.array([80.0, 15 * 0.5, 5 * 4.0]) / (80 + 7.5 + 20)
     assert np.allclose(np.bincount(drawn, minlength=3) / drawn.size, expected, atol=0.01)
     gen.manual_seed(3)
     assert (kinds[list(epoch_sampler(weights, 40000, gen))] == drawn).all()  # seeded
-    turns = no_flags | {"turn": np.arange(100) % 10 == 0}  # 10 % of the frames
-    gen.manual_seed(3)
-    drawn_turns = turns["turn"][list(epoch_sampler(draw_weights(kinds, turns, turn_weight=4.0), 40000, gen))]
-    assert drawn_turns.mean() == pytest.approx(40 / 130, abs=0.01)
 
 
-def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path: Path) -> None:
+def test_train_cli_kind_weights_are_logged_and_checked(tiny_set: Path, tmp_path: Path,
+                                                       capsys: pytest.CaptureFixture) -> None:
     from letfuser_bench.train import main
 
     out = tmp_path / "run"
     assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
                  "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet",
-                 "--wait-weight", "0.5", "--start-weight", "4", "--turn-weight", "3",
-                 "--red-start-weight", "0", "--bend-weight", "2", "--target-jitter", "30"]) == 0
+                 "--wait-weight", "0.5", "--start-weight", "4"]) == 0
     entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
-    assert entry["target_jitter"] == 30.0
-    assert entry["wait_weight"] == 0.5 and entry["start_weight"] == 4.0
-    assert entry["light_weight"] == 1.0 and entry["turn_weight"] == 3.0 and entry["red_start_weight"] == 0.0
-    assert entry["bend_weight"] == 2.0
+    assert entry["options"]["wait_weight"] == 0.5 and entry["options"]["start_weight"] == 4.0
     train_set = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"}))
-    kinds, flags = train_set.frame_kinds(), train_set.frame_flags()
-    turn = flags["turn"]
-    weights = (np.array([1.0, 0.5, 4.0])[kinds] * np.where(turn, 3.0, 1.0) * np.where(flags["red_start"], 0.0, 1.0)
-               * np.where(flags["bend"], 2.0, 1.0))
+    kinds = train_set.frame_kinds()
+    weights = np.array([1.0, 0.5, 4.0])[kinds]
     assert (kinds > 0).any()  # the smoke drive starts from a standstill
     expected = {name: weights[kinds == code].sum() / weights.sum()
                 for code, name in enumerate(("moving", "waiting", "starting"))}
     assert entry["kind_shares"] == pytest.approx(expected, abs=1e-4)
-    assert entry["flag_shares"]["turn"] == pytest.approx(weights[turn].sum() / weights.sum(), abs=1e-4)
+    capsys.readouterr()
     for flag, value in (("--start-weight", "0"), ("--wait-weight", "abc"), ("--start-weight", "inf"),
-                        ("--light-weight", "-1"), ("--turn-weight", "1001"), ("--red-start-weight", "-0.5"),
-                        ("--bend-weight", "0"), ("--bend-weight", "x"), ("--target-jitter", "-1"),
-                        ("--target-jitter", "91"), ("--target-jitter", "nan"), ("--target-jitter", "x"),
-                        ("--red-start-weight", "1001")):
+                        ("--wait-weight", "-1"), ("--start-weight", "1001"), ("--wait-weight", "nan")):
         bad = tmp_path / f"bad{flag}{value}"
         assert main(["--config", "lite", "--data", str(tiny_set), "--out", str(bad), flag, value]) == 2
-        assert not bad.exists()
+        err = capsys.readouterr().err
+        assert err.startswith(f"error: {flag} ") and err.count("\n") == 1 and not bad.exists()
 
 
-def test_target_jitter_turns_the_points_of_straight_samples_only_and_keeps_their_distance() -> None:
-    from letfuser_bench.train import STRAIGHT_LATERAL, jitter_target_points
+@pytest.mark.parametrize("flag", ["--light-weight", "--turn-weight", "--red-start-weight", "--bend-weight",
+                                  "--target-jitter", "--light-loss", "--tls-pool", "--lamp-weight",
+                                  "--seg-balance"])
+def test_the_flags_of_retired_trials_are_gone(tmp_path: Path, flag: str) -> None:
+    from letfuser_bench.train import main
 
-    n = 4000
-    target = torch.stack([torch.linspace(-20.0, 20.0, n), torch.linspace(-45.0, -5.0, n)], dim=1)
-    ahead = torch.tensor([[0.0, -2.0], [0.1, -4.0], [-0.2, -6.0]])  # keeps straight
-    bending = torch.tensor([[0.1, -2.0], [0.3, -4.0], [0.7, -6.0]])  # the expert steers right
-    turns = torch.arange(n) % 2 == 1
-    waypoints = torch.where(turns[:, None, None], bending, ahead)
-    assert float(ahead[:, 0].abs().max()) < STRAIGHT_LATERAL < float(bending[:, 0].abs().max())
-    out = jitter_target_points(target, waypoints, math.radians(30.0), torch.Generator().manual_seed(1))
-    assert torch.equal(out[turns], target[turns])  # where the expert turns, the point says which way
-    assert torch.allclose(out.norm(dim=1), target.norm(dim=1), atol=1e-4)
-    turned = torch.atan2(out[:, 0], -out[:, 1]) - torch.atan2(target[:, 0], -target[:, 1])
-    turned = torch.rad2deg((turned + math.pi) % (2 * math.pi) - math.pi)[~turns]
-    assert turned.abs().max() <= 30.0 + 1e-3
-    assert turned.min() < -25.0 and turned.max() > 25.0 and abs(float(turned.mean())) < 2.0  # uniform, both sides
-    again = jitter_target_points(target, waypoints, math.radians(30.0), torch.Generator().manual_seed(1))
-    assert torch.equal(out, again)
-    assert torch.equal(jitter_target_points(target, waypoints, 0.0), target)
-
-
-def test_train_cli_target_jitter_changes_what_the_network_learns(tiny_set: Path, tmp_path: Path) -> None:
-    from letfuser_bench.train import STRAIGHT_LATERAL, main
-
-    train_set = LeTFuserDataset(route_folders(tiny_set, exclude={"town05"}))
-    assert any(float(train_set[i]["waypoints"][:, 0].abs().max()) < STRAIGHT_LATERAL for i in range(len(train_set)))
-    runs = {}
-    for jitter in ("0", "0", "45"):
-        out = tmp_path / f"run{len(runs)}"
-        assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
-                     "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet",
-                     "--target-jitter", jitter]) == 0
-        runs[len(runs)] = torch.load(out / "last.pt", weights_only=True)["model"]
-    assert all(torch.equal(runs[0][k], runs[1][k]) for k in runs[0])  # seeded: the plain run repeats
-    assert not all(torch.equal(runs[0][k], runs[2][k]) for k in runs[0])
+    with pytest.raises(SystemExit) as exit_:  # argparse: "unrecognized arguments", status 2
+        main(["--data", str(tmp_path), "--out", str(tmp_path / "run"), flag, "1"])
+    assert exit_.value.code == 2 and not (tmp_path / "run").exists()
+    with pytest.raises(SystemExit):
+        main(["--data", str(tmp_path), "--out", str(tmp_path / "run"), "--lamp-classes"])
 
 
 def test_train_cli_without_the_speed_input_records_it_in_the_weights(tiny_set: Path, tmp_path: Path) -> None:
-    from agents.letfuser import build_model
-    from agents.letfuser.weights import WeightsError, load_weights, read_weights_config
+    from letfuser_bench.agents.letfuser import build_model
+    from letfuser_bench.agents.letfuser.weights import WeightsError, load_weights, read_weights_config
     from letfuser_bench.train import main
 
     out = tmp_path / "run"
     assert main(["--config", "lite", "--data", str(tiny_set), "--epochs", "1", "--out", str(out),
                  "--epoch-frames", "4", "--val-frames", "2", "--batch-size", "2", "--quiet", "--no-speed-input"]) == 0
-    assert json.loads((out / "log.jsonl").read_text().splitlines()[-1])["speed_input"] is False
+    assert json.loads((out / "log.jsonl").read_text().splitlines()[-1])["options"]["speed_input"] is False
     assert read_weights_config(out / "best.safetensors").speed_input is False
     load_weights(build_model("lite", speed_input=False), out / "best.safetensors")
     with pytest.raises(WeightsError, match="speed_input"):  # an agent must ask for the same network
@@ -509,7 +406,7 @@ def test_reset_best_starts_a_new_stage_from_a_checkpoint(tiny_set: Path, tmp_pat
     assert main(common + ["--epochs", "2", "--resume", str(out / "last.pt"), "--reset-best"]) == 0
     entry = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
     assert entry["epoch"] == 2 and entry["best"] == entry["val_total"] > 0.0
-    assert entry["lr"] == entry["lr_initial"]  # the plateau record was cleared too
+    assert entry["lr"] == entry["options"]["lr"]  # the plateau record was cleared too
     info = json.loads((out / "best.json").read_text())
     assert info["extra"]["epoch"] == 2
     lines = (out / "log.jsonl").read_text()
@@ -543,29 +440,10 @@ def test_a_non_numeric_flag_is_named(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert message.startswith(f"error: {flag} ") and "give a" in message and not out.exists()
 
 
-def test_bce_light_loss_revives_a_saturated_red_light_head() -> None:
-    """At a logit of -11 the paper's L1 on the sigmoid passes ~1e-5 of gradient; BCE on the logit passes
-    sigmoid(logit) - label, about -1 on a red-light frame, and the same value as the L1 on the loss side."""
-    from letfuser_bench.losses import red_light_loss
-
-    label = torch.tensor([1.0, 0.0])
-    grads = {}
-    for kind in ("l1", "bce"):
-        logit = torch.tensor([-11.0, -11.0], requires_grad=True)
-        loss = red_light_loss({"red_light": torch.sigmoid(logit), "red_light_logit": logit}, label, kind)
-        loss.backward()
-        grads[kind] = logit.grad.clone()
-    assert grads["l1"].abs().max() < 1e-4
-    assert grads["bce"][0] == pytest.approx(-0.5, abs=1e-4)  # mean over 2: (sigmoid(-11) - 1) / 2
-    assert grads["bce"][1] == pytest.approx(0.0, abs=1e-4)
-    with pytest.raises(ValueError, match="valid: l1, bce"):
-        red_light_loss({"red_light": label, "red_light_logit": label}, label, "mse")
-
-
-def test_train_cli_bce_light_loss_and_init_from_a_weights_file(tiny_set: Path, tmp_path: Path,
+def test_train_cli_init_from_a_weights_file(tiny_set: Path, tmp_path: Path,
                                                                capsys: pytest.CaptureFixture) -> None:
-    from agents.letfuser import build_model
-    from agents.letfuser.weights import load_weights, save_weights
+    from letfuser_bench.agents.letfuser import build_model
+    from letfuser_bench.agents.letfuser.weights import load_weights, save_weights
     from letfuser_bench.train import main
 
     first, tuned = tmp_path / "first", tmp_path / "tuned"
@@ -574,26 +452,23 @@ def test_train_cli_bce_light_loss_and_init_from_a_weights_file(tiny_set: Path, t
     assert main(common + ["--out", str(first), "--epochs", "1"]) == 0
     start = dict(load_weights(build_model("lite", speed_input=False), first / "best.safetensors").named_parameters())
     # --init with --epochs 1 and a tiny lr: epoch 1 of a new run whose network starts from the file's
-    assert main(common + ["--out", str(tuned), "--epochs", "1", "--lr", "1e-9", "--light-loss", "bce",
+    assert main(common + ["--out", str(tuned), "--epochs", "1", "--lr", "1e-9",
                           "--init", str(first / "best.safetensors")]) == 0
     entry = json.loads((tuned / "log.jsonl").read_text().splitlines()[-1])
-    assert entry["epoch"] == 1 and entry["light_loss"] == "bce" and entry["init"] == str(first / "best.safetensors")
+    assert entry["epoch"] == 1 and entry["options"]["init"] == str(first / "best.safetensors")
     after = load_weights(build_model("lite", speed_input=False), tuned / "best.safetensors")
     tuned_params = dict(after.named_parameters())
     drift = max(float((tuned_params[k] - v).detach().abs().max()) for k, v in start.items())
     assert drift < 1e-5  # started from the file's parameters, not from a fresh initialisation
     fresh = dict(build_model("lite", speed_input=False).named_parameters())
     assert max(float((fresh[k] - v).detach().abs().max()) for k, v in start.items()) > 1e-2
-    # the validation loss is the BCE one: it differs from the L1 run's on the same network
-    first_entry = json.loads((first / "log.jsonl").read_text().splitlines()[-1])
-    assert entry["val"]["red_light"] != pytest.approx(first_entry["val"]["red_light"], rel=1e-3)
     other = tmp_path / "pid_only.safetensors"  # a network without the control branch: other tensors
     save_weights(build_model("lite", no_control_branch=True), other)
     for extra, problem in ((["--init", str(other), "--no-speed-input"], "tensors do not fit"),
                            (["--init", str(first / "best.safetensors"), "--no-speed-input", "--resume",
                              str(first / "last.pt")], "exclude each other"),
-                           (["--init", str(tmp_path / "none.safetensors"), "--no-speed-input"], "no such weights file"),
-                           (["--light-loss", "mse", "--no-speed-input"], "valid are l1, bce")):
+                           (["--init", str(tmp_path / "none.safetensors"), "--no-speed-input"],
+                            "no such weights file")):
         bad = tmp_path / "bad"
         args = ["--config", "lite", "--data", str(tiny_set), "--out", str(bad), "--quiet", "--epochs", "1"] + extra
         assert main(args) == 2
@@ -601,79 +476,8 @@ def test_train_cli_bce_light_loss_and_init_from_a_weights_file(tiny_set: Path, t
         assert not bad.exists()
 
 
-def test_max_pooled_red_light_head_fine_tunes_from_an_average_pooled_file(tiny_set: Path, tmp_path: Path,
-                                                                         capsys: pytest.CaptureFixture) -> None:
-    """--tls-pool max builds the head on the strongest stage-3 token; the file records it, --init accepts a
-    file of the paper's average-pooled head (same tensors) and logs the change, and --resume keeps it."""
-    from agents.letfuser import build_model
-    from agents.letfuser.weights import read_weights_config
-    from letfuser_bench.train import main
-
-    first, tuned = tmp_path / "first", tmp_path / "tuned"
-    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "2", "--val-frames", "2",
-              "--batch-size", "2", "--quiet", "--no-speed-input"]
-    assert main(common + ["--out", str(first), "--epochs", "1"]) == 0
-    assert main(common + ["--out", str(tuned), "--epochs", "1", "--tls-pool", "max", "--light-loss", "bce",
-                          "--init", str(first / "best.safetensors")]) == 0
-    entry = json.loads((tuned / "log.jsonl").read_text().splitlines()[-1])
-    assert entry["tls_pool"] == "max" and entry["init_changes"] == ["tls_pool: 'avg' != 'max'"]
-    assert read_weights_config(tuned / "best.safetensors").tls_pool == "max"
-    lines = (tuned / "log.jsonl").read_text()
-    assert main(common + ["--out", str(tuned), "--epochs", "2", "--resume", str(tuned / "last.pt")]) == 2
-    assert "--tls-pool max" in capsys.readouterr().err and (tuned / "log.jsonl").read_text() == lines
-    assert main(common + ["--out", str(tmp_path / "bad"), "--tls-pool", "median"]) == 2
-    assert "valid are avg, max" in capsys.readouterr().err and not (tmp_path / "bad").exists()
-    # the max head answers to one bright token that an average dilutes 480-fold
-    avg, mx = build_model("lite"), build_model("lite", tls_pool="max")
-    f3 = torch.zeros(1, avg.config.rgb_dims[2], 10, 48)
-    f3[0, :, 4, 20] = 48.0
-    assert float(avg.tls_predictor[0](f3).max()) == pytest.approx(0.1)
-    assert float(mx.tls_predictor[0](f3).max()) == pytest.approx(48.0)
-    with pytest.raises(ValueError, match="tls_pool"):
-        build_model("lite", tls_pool="median")
-
-
-def test_train_cli_lamp_classes_are_logged_scored_and_kept_on_resume(tiny_set: Path, tmp_path: Path,
-                                                                     capsys: pytest.CaptureFixture) -> None:
-    from letfuser_bench.train import main
-
-    plain, lamps = tmp_path / "plain", tmp_path / "lamps"
-    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "2", "--val-frames", "2",
-              "--batch-size", "2", "--quiet", "--no-speed-input"]
-    assert main(common + ["--out", str(plain), "--epochs", "1"]) == 0
-    assert main(common + ["--out", str(lamps), "--epochs", "1", "--lamp-classes", "--lamp-weight", "1"]) == 0
-    base = json.loads((plain / "log.jsonl").read_text().splitlines()[-1])
-    entry = json.loads((lamps / "log.jsonl").read_text().splitlines()[-1])
-    assert entry["lamp_classes"] is True and base["lamp_classes"] is False
-    assert entry["lamp_weight"] == 1.0 and base["lamp_weight"] == 0.0
-    assert {"Dice_lamp_red", "Dice_lamp_yellow", "Dice_lamp_green"} <= set(entry["metrics"])
-    assert not any(k.startswith("Dice_lamp") for k in base["metrics"])
-    # the same first epoch (same seed), plus the lamp loss: a fresh network predicts no lamp well
-    assert entry["val"]["seg"] > base["val"]["seg"] + 0.3
-    assert json.loads((lamps / "best.json").read_text())["extra"]["lamp_classes"] is True
-    lines = (lamps / "log.jsonl").read_text()
-    assert main(common + ["--out", str(lamps), "--epochs", "2", "--resume", str(lamps / "last.pt")]) == 2
-    assert "--lamp-classes" in capsys.readouterr().err and (lamps / "log.jsonl").read_text() == lines
-    assert main(common + ["--out", str(lamps), "--epochs", "2", "--resume", str(lamps / "last.pt"),
-                          "--lamp-classes"]) == 2  # the default weight, 0.25, is not the run's 1
-    assert "--lamp-weight 1" in capsys.readouterr().err and (lamps / "log.jsonl").read_text() == lines
-    from letfuser_bench.validate import main as validate_main
-
-    assert validate_main([str(lamps / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "2",
-                          "--batch-size", "2", "--quiet"]) == 0
-    scored = json.loads(capsys.readouterr().out)  # scored as the lamp run validated: relabelled, weight 1
-    assert scored["lamp_classes"] is True and scored["val_total"] == pytest.approx(entry["val_total"], rel=1e-5)
-    for extra, problem in ((["--lamp-weight", "0.5"], "needs --lamp-classes"),
-                           (["--lamp-weight", "0.250"], "needs --lamp-classes"),
-                           (["--lamp-classes", "--lamp-weight", "0"], "(0, 100]"),
-                           (["--lamp-classes", "--lamp-weight", "x"], "give a number")):
-        bad = tmp_path / "bad"
-        assert main(common + ["--out", str(bad), "--epochs", "1"] + extra) == 2
-        assert problem in capsys.readouterr().err and not bad.exists()
-
-
 def test_segmentation_iou_names_the_classes_a_decoder_never_predicts() -> None:
-    from letfuser_bench.train import segmentation_confusion, segmentation_iou
+    from letfuser_bench.training.metrics import segmentation_confusion, segmentation_iou
 
     labels = torch.full((1, 4, 4), 7)  # road, with a 2x2 vehicle and one traffic-light pixel
     labels[0, :2, :2] = 10
@@ -704,103 +508,24 @@ def test_validate_cli_reproduces_the_training_log_and_names_bad_input(tiny_set: 
     out = json.loads(capsys.readouterr().out)
     assert out["val_frames"] == 3 and out["val_total"] == pytest.approx(logged["val_total"], rel=1e-5)
     for k, v in logged["metrics"].items():  # None: a class without labelled pixels (strict JSON, no NaN)
-        assert (out["metrics"][k] is None) if v is None else out["metrics"][k] == pytest.approx(v, rel=1e-5, abs=1e-7), k
+        assert ((out["metrics"][k] is None) if v is None
+                else out["metrics"][k] == pytest.approx(v, rel=1e-5, abs=1e-7)), k
     (tmp_path / "junk.safetensors").write_bytes(b"not a weights file")
     for args, problem in (([str(tmp_path / "junk.safetensors"), "--data", str(tiny_set)], "junk.safetensors"),
                           ([str(run / "best.safetensors"), "--data", str(tmp_path / "none")], "no such folder"),
-                          ([str(run / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "x"], "--val-frames 'x': give an integer")):
+                          ([str(run / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "x"],
+                           "--val-frames 'x': give an integer")):
         assert main(args + ["--quiet"]) == 2
         err = capsys.readouterr().err
         assert problem in err and err.count("\n") == 1
-
-
-@pytest.mark.parametrize("twice", [False, True])
-def test_balanced_segmentation_bce_is_the_class_mean_of_balanced_terms(twice: bool) -> None:
-    """Value: mean over classes of (mean −log p on its pixels) + (mean −log(1 − p) off them); a
-    class absent from the batch adds its negative term only. Gradient: autograd's of that value."""
-    from letfuser_bench.losses import balanced_segmentation_bce
-
-    torch.manual_seed(1)
-    p = torch.rand(2, 5, 6, 10, dtype=torch.float64) * 0.98 + 0.01
-    p[0, 1, 0, 0], p[1, 2, 3, 4] = 0.0, 1.0  # outside the clamp: no gradient
-    labels = torch.randint(0, 4, (2, 6, 10))  # class 4 never occurs
-    ref_p = p.clone().requires_grad_()
-    clamped = ref_p.clamp(1e-6, 1 - 1e-6)
-    terms = []
-    for c in range(5):
-        on, pc = labels == c, clamped[:, c]
-        pos = -torch.log(pc[on]).mean() if on.any() else torch.zeros((), dtype=torch.float64)
-        terms.append(pos - torch.log1p(-pc[~on]).mean())
-    ref = torch.stack(terms).mean()
-    (2.5 * ref).backward()
-    ours_p = p.clone().requires_grad_()
-    ours = balanced_segmentation_bce(ours_p, labels, twice_differentiable=twice)
-    (2.5 * ours).backward()
-    assert float(ours.detach()) == pytest.approx(float(ref.detach()), rel=1e-12)
-    assert torch.allclose(ours_p.grad, ref_p.grad, rtol=1e-10, atol=1e-14)
-    assert ours_p.grad[0, 1, 0, 0] == 0.0 and ours_p.grad[1, 2, 3, 4] == 0.0
-
-
-def test_balanced_bce_pulls_a_small_class_as_hard_as_the_road() -> None:
-    """On a strip that is 99 % road and 1 % vehicle, with every score at 0.1, the code's BCE pulls
-    the vehicle logits up 99 times less in all than the road logits; the balanced BCE pulls them
-    equally (the reason for ``--seg-balance``)."""
-    from letfuser_bench.losses import balanced_segmentation_bce, segmentation_loss
-
-    labels = torch.full((1, 10, 100), 1)
-    labels[0, :, :1] = 10  # the vehicle column: 10 of 1000 pixels
-    pulls = {}
-    for name, loss in (("code", segmentation_loss), ("balanced", balanced_segmentation_bce)):
-        logit = torch.full((1, 23, 10, 100), math.log(0.1 / 0.9), dtype=torch.float64, requires_grad=True)
-        loss(logit.sigmoid(), labels).backward()
-        g = logit.grad[0]
-        pulls[name] = (float(-g[10][labels[0] == 10].sum()), float(-g[1][labels[0] == 1].sum()))
-    vehicle, road = pulls["code"]
-    assert vehicle > 0 and road / vehicle > 50
-    vehicle, road = pulls["balanced"]
-    assert vehicle == pytest.approx(road, rel=1e-9) and vehicle == pytest.approx(0.9 / 23, rel=1e-9)
-
-
-def test_train_cli_seg_balance_is_logged_scored_and_kept_on_resume(tiny_set: Path, tmp_path: Path,
-                                                                   capsys: pytest.CaptureFixture) -> None:
-    from letfuser_bench.train import main
-    from letfuser_bench.validate import main as validate_main
-
-    plain, balanced = tmp_path / "plain", tmp_path / "balanced"
-    common = ["--config", "lite", "--data", str(tiny_set), "--epoch-frames", "2", "--val-frames", "2",
-              "--batch-size", "2", "--quiet"]
-    assert main(common + ["--out", str(plain), "--epochs", "1"]) == 0
-    assert main(common + ["--out", str(balanced), "--epochs", "1", "--seg-balance", "0.5"]) == 0
-    base = json.loads((plain / "log.jsonl").read_text().splitlines()[-1])
-    entry = json.loads((balanced / "log.jsonl").read_text().splitlines()[-1])
-    assert entry["seg_balance"] == 0.5 and base["seg_balance"] == 0.0
-    # the same first epoch (same seed) but for the added term: the untrained decoder's balanced BCE is > 1
-    assert entry["val"]["seg"] > base["val"]["seg"] + 0.5
-    assert json.loads((balanced / "best.json").read_text())["extra"]["seg_balance"] == 0.5
-    capsys.readouterr()
-    assert validate_main([str(balanced / "best.safetensors"), "--data", str(tiny_set), "--val-frames", "2",
-                          "--batch-size", "2", "--quiet"]) == 0
-    scored = json.loads(capsys.readouterr().out)  # scored with the run's own segmentation term
-    assert scored["seg_balance"] == 0.5 and scored["val_total"] == pytest.approx(entry["val_total"], rel=1e-5)
-    lines = (balanced / "log.jsonl").read_text()
-    assert main(common + ["--out", str(balanced), "--epochs", "2", "--resume", str(balanced / "last.pt")]) == 2
-    assert "--seg-balance 0.5" in capsys.readouterr().err and (balanced / "log.jsonl").read_text() == lines
-    assert main(common + ["--out", str(balanced), "--epochs", "2", "--resume", str(balanced / "last.pt"),
-                          "--seg-balance", "0.5"]) == 0
-    assert len((balanced / "log.jsonl").read_text().splitlines()) == 2
-    for value, problem in (("-1", "[0, 100]"), ("nan", "[0, 100]"), ("heavy", "give a number")):
-        bad = tmp_path / "bad"
-        assert main(common + ["--out", str(bad), "--epochs", "1", "--seg-balance", value]) == 2
-        err = capsys.readouterr().err
-        assert problem in err and err.count("\n") == 1 and not bad.exists()
 
 
 def test_train_cli_model_options_widen_the_decoder_from_a_weights_file(tiny_set: Path, tmp_path: Path,
                                                                        capsys: pytest.CaptureFixture) -> None:
     """``--model-options`` builds another network; ``--init`` loads every tensor that still fits,
     leaves the rest fresh and lists them; the weights file records the config, so it loads as is."""
-    from agents.letfuser import build_model
-    from agents.letfuser.weights import load_weights, read_weights_config, save_weights
+    from letfuser_bench.agents.letfuser import build_model
+    from letfuser_bench.agents.letfuser.weights import load_weights, read_weights_config, save_weights
     from letfuser_bench.train import main
 
     first, wide = tmp_path / "first", tmp_path / "wide"
@@ -811,7 +536,7 @@ def test_train_cli_model_options_widen_the_decoder_from_a_weights_file(tiny_set:
     assert main(common + ["--out", str(wide), "--epochs", "1", "--lr", "1e-9", "--model-options", options,
                           "--init", str(first / "best.safetensors")]) == 0
     entry = json.loads((wide / "log.jsonl").read_text().splitlines()[-1])
-    assert entry["model_options"] == {"decoder_channels": [64, 32, 16, 8], "final_channels": 8}
+    assert entry["options"]["model_options"] == {"decoder_channels": [64, 32, 16, 8], "final_channels": 8}
     fresh = set(entry["init_fresh"])
     assert fresh and all(k.split(".")[0] in ("conv1_ss_f", "conv0_ss_f", "final_ss_f") for k in fresh)
     assert any(k.startswith("final_ss_f") for k in fresh) and not any(k.startswith("conv3_ss_f") for k in fresh)
@@ -821,13 +546,15 @@ def test_train_cli_model_options_widen_the_decoder_from_a_weights_file(tiny_set:
     start = dict(load_weights(build_model("lite"), first / "best.safetensors").named_parameters())
     kept = [k for k in start if k not in fresh]
     assert kept and max(float((tuned[k] - start[k]).detach().abs().max()) for k in kept) < 1e-5
-    assert build_model("lite", decoder_channels=[64, 32, 16, 8], final_channels=8).config == cfg  # as an agent builds it
+    # as an agent builds it
+    assert build_model("lite", decoder_channels=[64, 32, 16, 8], final_channels=8).config == cfg
     capsys.readouterr()
     lines = (wide / "log.jsonl").read_text()
-    assert main(common + ["--out", str(wide), "--epochs", "2", "--resume", str(wide / "last.pt")]) == 2
+    resume = ["--out", str(wide), "--epochs", "2", "--lr", "1e-9", "--resume", str(wide / "last.pt")]
+    assert main(common + resume) == 2
     assert "--model-options" in capsys.readouterr().err and (wide / "log.jsonl").read_text() == lines
-    assert main(common + ["--out", str(wide), "--epochs", "2", "--resume", str(wide / "last.pt"),
-                          "--model-options", options]) == 0
+    # the run's own --lr (its optimiser state holds it); --init only started the run
+    assert main(common + resume + ["--model-options", options]) == 0
     assert len((wide / "log.jsonl").read_text().splitlines()) == 2
     other = tmp_path / "pid_only.safetensors"  # another network: only the options' fields may differ
     save_weights(build_model("lite", no_control_branch=True), other)
@@ -846,13 +573,12 @@ def test_train_cli_model_options_widen_the_decoder_from_a_weights_file(tiny_set:
         assert problem in err and err.count("\n") == 1 and not bad.exists()
 
 
-
 def test_init_into_a_deeper_cvt_starts_as_the_files_network(tmp_path: Path) -> None:
     """Blocks added by ``"cvt_stages"`` options start as the identity (zeroed residual outputs),
     so the deeper network computes the file's function exactly, and gradients still reach them."""
-    from agents.letfuser import build_model
-    from agents.letfuser.weights import save_weights
-    from letfuser_bench.train import _init_from
+    from letfuser_bench.agents.letfuser import build_model
+    from letfuser_bench.agents.letfuser.weights import save_weights
+    from letfuser_bench.training.checkpoints import init_from as _init_from
 
     torch.manual_seed(0)
     source = build_model("lite", speed_input=False)
@@ -885,8 +611,8 @@ def test_train_cli_cvt_stage_options_from_a_weights_file(tiny_set: Path, tmp_pat
                                                         capsys: pytest.CaptureFixture) -> None:
     """``--model-options '{"cvt_stages": ...}'`` with ``--init``: the log names the changed stages,
     the weights file records the deeper encoder, and bad stage options exit 2 with one line."""
-    from agents.letfuser import build_model
-    from agents.letfuser.weights import load_weights, read_weights_config
+    from letfuser_bench.agents.letfuser import build_model
+    from letfuser_bench.agents.letfuser.weights import load_weights, read_weights_config
     from letfuser_bench.train import main
 
     first, deep = tmp_path / "first", tmp_path / "deep"
@@ -915,7 +641,8 @@ def test_train_cli_device_flag_trains_where_it_is_told_and_names_an_unreachable_
         tiny_set: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     """``--device cpu`` is the default run bit for bit and is logged; a device this machine cannot
     reach (no CUDA here, or an unknown name) exits 2 with the fix, before anything is written."""
-    from letfuser_bench.train import main, resolve_device
+    from letfuser_bench.train import main
+    from letfuser_bench.training.trainer import resolve_device
 
     common = ["--config", "lite", "--data", str(tiny_set), "--batch-size", "2", "--epoch-frames", "2",
               "--val-frames", "2", "--epochs", "1", "--quiet"]
@@ -924,7 +651,7 @@ def test_train_cli_device_flag_trains_where_it_is_told_and_names_an_unreachable_
     logs = [json.loads((tmp_path / k / "log.jsonl").read_text()) for k in ("default", "cpu")]
     assert logs[0]["device"] == logs[1]["device"] == "cpu"
     assert logs[0]["val_total"] == logs[1]["val_total"]
-    from agents.letfuser.weights import read_weights
+    from letfuser_bench.agents.letfuser.weights import read_weights
 
     a, b = (read_weights(tmp_path / k / "best.safetensors")[0] for k in ("default", "cpu"))
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
@@ -945,8 +672,9 @@ def test_train_cli_device_flag_trains_where_it_is_told_and_names_an_unreachable_
     assert resolve_device("cpu") == torch.device("cpu")
 
 
-def test_validate_cli_names_an_unreachable_device(tiny_set: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    from agents.letfuser import build_model, save_weights
+def test_validate_cli_names_an_unreachable_device(tiny_set: Path, tmp_path: Path,
+                                                  capsys: pytest.CaptureFixture) -> None:
+    from letfuser_bench.agents.letfuser import build_model, save_weights
     from letfuser_bench.validate import main
 
     weights = save_weights(build_model("lite"), tmp_path / "w.safetensors")
@@ -958,7 +686,7 @@ def test_validate_cli_names_an_unreachable_device(tiny_set: Path, tmp_path: Path
 def test_task_weights_live_on_the_networks_device() -> None:
     """The MGN / GradNorm weights are made beside the network, so a GPU run never mixes devices
     (the meta device stands in for a GPU here: it refuses to mix with CPU tensors as CUDA does)."""
-    from agents.letfuser import build_model
+    from letfuser_bench.agents.letfuser import build_model
 
     model = build_model("lite").to("meta")
     for mode in ("mgn", "gradnorm", "none"):
@@ -968,7 +696,8 @@ def test_task_weights_live_on_the_networks_device() -> None:
 
 
 def test_batches_move_to_the_device_and_checkpoints_come_back_to_the_cpu() -> None:
-    from letfuser_bench.train import _to_cpu, batch_to
+    from letfuser_bench.training.checkpoints import to_cpu as _to_cpu
+    from letfuser_bench.training.trainer import batch_to
 
     batch = {"rgb": torch.zeros(1, 3, 2, 2), "command": torch.tensor([1]), "name": "route0"}
     moved = batch_to(batch, torch.device("meta"))
@@ -980,3 +709,35 @@ def test_batches_move_to_the_device_and_checkpoints_come_back_to_the_cpu() -> No
     plain = {"model": {"w": torch.ones(2)}, "opt": (torch.zeros(1),), "epoch": 3}
     back = _to_cpu(plain)
     assert back["epoch"] == 3 and isinstance(back["opt"], tuple) and torch.equal(back["model"]["w"], torch.ones(2))
+
+
+def test_train_options_are_frozen_checked_and_name_every_field_that_differs_on_resume() -> None:
+    import dataclasses
+
+    from letfuser_bench.training.options import RESUME_FREE, TrainOptions, resume_conflicts
+
+    o = TrainOptions(config="lite", data="D", lr=4e-4, epoch_frames=3000, model_options={"final_channels": 8})
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        o.lr = 1e-3  # type: ignore[misc]
+    stored = o.to_dict()
+    assert json.loads(json.dumps(stored)) == stored  # plain values: torch.load(weights_only=True) and JSON hold them
+    # the stages of the shipped recipe change these on --resume
+    stage = dataclasses.replace(o, epochs=80, resume="last.pt", data="D2", speed_dropout=0.3, wait_weight=0.5,
+                                start_weight=4.0, device="cpu", workers=2, threads=1, quiet=True)
+    assert resume_conflicts(stored, stage) == []
+    changed = dataclasses.replace(o, resume="last.pt", lr=1e-4, batch_size=4, model_options={})
+    assert resume_conflicts(stored, changed) == [
+        '--model-options: {"final_channels": 8} → {}', "--batch-size: 20 → 4", "--lr: 0.0004 → 0.0001"]
+    no_speed = dataclasses.replace(o, resume="last.pt", speed_input=False)
+    assert resume_conflicts(stored, no_speed) == ["--no-speed-input: true → false"]
+    assert resume_conflicts(stored, dataclasses.replace(no_speed, reset_best=True)) == []  # a new stage
+    assert resume_conflicts({"speed_input": True, "model_options": {}}, dataclasses.replace(o, resume="x")) == [
+        '--model-options: {} → {"final_channels": 8}']  # a checkpoint from before the options were stored
+    assert RESUME_FREE <= set(TrainOptions.field_names())
+    for bad, problem in (({"config": "huge"}, "--config"), ({"weighting": "max"}, "--weighting"),
+                         ({"lr": 2.0}, "--lr"), ({"wait_weight": 0.0}, "--wait-weight"),
+                         ({"speed_dropout": 1.0}, "--speed-dropout"), ({"reset_best": True}, "--reset-best needs"),
+                         ({"init": "w", "resume": "c"}, "exclude each other"),
+                         ({"model_options": {"speed_input": False}}, "--no-speed-input")):
+        with pytest.raises(ValueError, match=problem):
+            TrainOptions(**{"config": "lite", "data": "D", **bad})

@@ -11,7 +11,7 @@ _ROOT = Path(__file__).resolve().parents[3]
 if str(_ROOT) not in sys.path:  # allow plain `pytest` from anywhere
     sys.path.insert(0, str(_ROOT))
 
-from agents.letfuser import build_model  # noqa: E402
+from letfuser_bench.agents.letfuser import build_model  # noqa: E402
 
 
 def make_inputs(batch: int = 1, seed: int = 0) -> tuple[torch.Tensor, ...]:

@@ -9,11 +9,19 @@ import numpy as np
 import pytest
 import torch
 
-from agents.base import AutonomousAgent, RoadOption, Transform, Location
-from agents.letfuser import AgentConfigError, LeTFuserAgent, WeightsError, build_model, get_entry_point, save_weights
-from agents.letfuser.planner import RoutePlanner, command_index, gps_to_metres, target_to_local
-from agents.letfuser.sensors import decode_depth, depth_strip, encode_depth, rgb_strip
-from agents.letfuser.synthetic import synthetic_input_data, world_to_gnss
+from letfuser_bench.agents.base import AutonomousAgent, Location, RoadOption, Transform
+from letfuser_bench.agents.letfuser import (
+    AgentConfigError,
+    LeTFuserAgent,
+    WeightsError,
+    build_model,
+    get_entry_point,
+    save_weights,
+)
+from letfuser_bench.agents.letfuser.planner import RoutePlanner, gps_to_metres, target_to_local
+from letfuser_bench.agents.letfuser.sensors import decode_depth, depth_strip, encode_depth, rgb_strip
+from letfuser_bench.agents.letfuser.synthetic import synthetic_input_data, world_to_gnss
+from letfuser_bench.envs.world.commands import command_index
 
 NORTH = 0.0  # compass [rad]: 0 = facing −y (north)
 
@@ -135,7 +143,7 @@ def test_depth_decoding_formula() -> None:
     px = np.array([[[3, 2, 1, 255]]], np.uint8)  # B, G, R, A
     expected = 1000.0 * (1 + 256 * 2 + 65536 * 3) / (256**3 - 1)
     assert decode_depth(px)[0, 0] == pytest.approx(expected, rel=1e-6)
-    np.testing.assert_allclose(decode_depth(encode_depth(np.array([0.5, 10.0, 999.0]))), [0.5, 10.0, 999.0],
+    np.testing.assert_allclose(decode_depth(encode_depth(np.array([[0.5, 10.0, 999.0]])))[0], [0.5, 10.0, 999.0],
                                atol=1e-4)
 
 
@@ -172,8 +180,17 @@ def test_config_errors(tmp_path: Path) -> None:
         LeTFuserAgent(write_config(tmp_path, model="giant"))
     with pytest.raises(AgentConfigError, match="speed_input must be true or false"):
         LeTFuserAgent(write_config(tmp_path, model_options={"speed_input": "false"}))
-    with pytest.raises(AgentConfigError, match="standstill_guard must be true or false"):
-        LeTFuserAgent(write_config(tmp_path, controller={"standstill_guard": 1}))
+    with pytest.raises(AgentConfigError, match=r"unknown controller keys \['standstill_guard'\]"):
+        LeTFuserAgent(write_config(tmp_path, controller={"standstill_guard": True}))  # a retired trial
+
+
+@pytest.mark.parametrize("key, value", [("creep", {}), ("red_light_stop", 0.5),
+                                        ("lamp_stop", {"weights": "x.safetensors", "threshold": 0.5})])
+def test_config_keys_of_retired_trials_are_refused_by_name(tmp_path: Path, key: str, value: object) -> None:
+    with pytest.raises(AgentConfigError, match=f'"{key}" was .*a trial that was not shipped.*remove the key'):
+        LeTFuserAgent(write_config(tmp_path, **{key: value}))
+    with pytest.raises(AgentConfigError, match=f'"{key}" was'):  # null too: the key itself is gone
+        LeTFuserAgent(write_config(tmp_path, **{key: None}))
 
 
 def test_fingerprint_follows_the_weights_bytes_and_settings_not_the_paths(tmp_path: Path) -> None:
@@ -191,6 +208,12 @@ def test_fingerprint_follows_the_weights_bytes_and_settings_not_the_paths(tmp_pa
     mode = LeTFuserAgent(write_config(tmp_path / "a", weights="net.safetensors", allow_random_init=False,
                                       control_mode="pid_only"))
     assert mode.fingerprint() != one.fingerprint()
+
+
+def test_the_shipped_agent_keeps_its_fingerprint() -> None:
+    """The hash that results files of the shipped agent hold (written before the opt-in trials were
+    retired: their null settings stay in the hash), so those files still resume."""
+    assert LeTFuserAgent("").fingerprint() == "ae32bc40d3190083cc8086a54456cf4c7713b6680d022395e21364d3fa61fd4c"
 
 
 def test_weights_for_another_config(tmp_path: Path) -> None:
@@ -215,7 +238,7 @@ def test_shipped_configs() -> None:
 
 def test_default_config_loads_the_shipped_lite_weights() -> None:
     """No config file: the shipped agent, its weights trained by this project (MODEL_CARD.md)."""
-    from agents.letfuser.agent import DEFAULT_CONFIG
+    from letfuser_bench.agents.letfuser.agent import DEFAULT_CONFIG
 
     a = LeTFuserAgent("")
     assert a.config_path == str(DEFAULT_CONFIG)

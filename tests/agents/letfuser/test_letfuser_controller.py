@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from agents.letfuser import ControllerConfig, LeTFuserController, PIDController
+from letfuser_bench.agents.letfuser import ControllerConfig, LeTFuserController, PIDController
 
 CW = ControllerConfig().cw_pid
 MW = ControllerConfig().cw_mlp
@@ -145,40 +145,3 @@ def test_step_returns_a_decision_and_keeps_pid_state() -> None:
 def test_unknown_mode() -> None:
     with pytest.raises(ValueError, match="unknown control mode"):
         LeTFuserController("both")
-
-
-def test_standstill_guard_keeps_noise_out_of_the_turn_pid() -> None:
-    """A standing car's plan is a few centimetres long and points anywhere: the code's
-    controller integrates that bearing and moves off steering hard; with TransFuser's
-    guard the window stays clean and the first moving tick steers straight."""
-    noise = np.array([[-0.004, 0.004], [0.003, 0.002], [0.0, -0.02]])  # aim bearing ≈ 90° off
-    code, guarded = LeTFuserController("pid_only"), LeTFuserController(
-        "pid_only", ControllerConfig(standstill_guard=True))
-    for _ in range(40):
-        code_steer, *_, code_angle = code.pid(noise, speed=0.0)
-        guarded_steer, *_, guarded_angle = guarded.pid(noise, speed=0.0)
-    assert abs(code_angle) > 0.5 and abs(code_steer) == pytest.approx(1.0)
-    assert guarded_angle == 0.0 and guarded_steer == 0.0
-    code_go, *_ = code.pid(STRAIGHT, speed=0.5)
-    guarded_go, *_ = guarded.pid(STRAIGHT, speed=0.5)
-    assert guarded_go == pytest.approx(0.0) and abs(code_go) > 0.3
-
-
-def test_standstill_guard_zeroes_the_bearing_of_a_stop_plan_while_moving() -> None:
-    """A plan slower than ``stop_plan_speed`` (0.4 m/s: waypoints 0.2 m apart) gives no
-    bearing even in motion; a driving plan steers as without the guard."""
-    guarded = ControllerConfig(standstill_guard=True)
-    stop_right = np.array([[0.05, -0.05], [0.1, -0.1], [0.15, -0.15]])  # 0.07 m apart
-    *_, angle = LeTFuserController("pid_only", guarded).pid(stop_right, speed=2.0)
-    assert angle == 0.0
-    right = np.array([[1.0, -1.0], [2.0, -2.0], [3.0, -3.0]])
-    with_guard = LeTFuserController("pid_only", guarded).pid(right, speed=1.0)
-    without = LeTFuserController("pid_only").pid(right, speed=1.0)
-    assert with_guard == without and with_guard[4] == pytest.approx(0.5)
-
-
-def test_standstill_guard_settings_are_checked() -> None:
-    with pytest.raises(ValueError, match="standstill_guard must be true or false"):
-        ControllerConfig(standstill_guard="yes")  # type: ignore[arg-type]
-    with pytest.raises(ValueError, match="stop_plan_speed must be a non-negative number"):
-        ControllerConfig(standstill_guard=True, stop_plan_speed=-1.0)

@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 import torch
 
-from agents.letfuser import build_model, lite_config, named_config
-from agents.letfuser.config import config_from_dict, config_to_dict
-from agents.letfuser.model import OUTPUT_KEYS
+from letfuser_bench.agents.letfuser import build_model, lite_config, named_config
+from letfuser_bench.agents.letfuser.config import config_from_dict, config_to_dict
+from letfuser_bench.agents.letfuser.model import OUTPUT_KEYS
 
 SHAPES = {
     "segmentation": (2, 23, 160, 768), "sdc": (2, 23, 160, 768), "waypoints": (2, 3, 2),

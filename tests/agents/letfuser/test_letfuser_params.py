@@ -1,11 +1,12 @@
-"""Parameter counts of the "paper" network, per module, as in letfuser.md's table."""
+"""Parameter counts of the "paper" network, per module, as counted from the authors'
+code (pagand/e2etransfuser, branch cvpr-w, x13/model.py)."""
 from __future__ import annotations
 
 import pytest
 import torch
 
-from agents.letfuser import build_model, named_config
-from agents.letfuser.efficientnet import EfficientNetEncoder
+from letfuser_bench.agents.letfuser import build_model, named_config
+from letfuser_bench.agents.letfuser.efficientnet import EfficientNetEncoder
 
 PAPER_TABLE = {
     "cvt": 19_611_712,

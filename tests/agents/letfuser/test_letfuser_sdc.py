@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import torch
 
-from agents.letfuser import SDCConfig
-from agents.letfuser.sdc import SemanticDepthCloud, channel_argmax, rotation_source_index
+from letfuser_bench.agents.letfuser import SDCConfig
+from letfuser_bench.agents.letfuser.sdc import SemanticDepthCloud, channel_argmax, rotation_source_index
 
 H, W = 160, 768
 LEFT, FRONT, RIGHT = slice(0, 224), slice(224, 544), slice(544, 768)

@@ -8,8 +8,8 @@ import pytest
 import torch
 from safetensors.torch import save_file
 
-from agents.letfuser import WeightsError, build_model, load_weights, read_weights_config, save_weights
-from agents.letfuser.weights import sidecar_path
+from letfuser_bench.agents.letfuser import WeightsError, build_model, load_weights, read_weights_config, save_weights
+from letfuser_bench.agents.letfuser.weights import sidecar_path
 
 
 @pytest.fixture(scope="module")

@@ -3,8 +3,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.actors.collision import CollisionClass, Footprints, boxes_overlap, overlapping_pairs, separation_vector
-from envs.world.geometry import box_corners_2d
+from letfuser_bench.envs.actors.collision import (
+    CollisionClass,
+    Footprints,
+    boxes_overlap,
+    overlapping_pairs,
+    separation_vector,
+)
+from letfuser_bench.envs.world.geometry import box_corners_2d
 
 
 def _fp(n: int, rng: np.random.Generator) -> Footprints:

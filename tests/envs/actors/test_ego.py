@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from envs.actors.ego import EgoParams, EgoState, EgoVehicle
+from letfuser_bench.envs.actors.ego import EgoParams, EgoState, EgoVehicle
 
 
 def _run(steer: float, throttle: float, brake: float, seconds: float, speed: float = 0.0) -> list[EgoState]:

@@ -4,14 +4,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from envs.actors.collision import CollisionClass, overlapping_pairs
-from envs.actors.ego import EgoState
-from envs.actors.pedestrians import PedState
-from envs.actors.traffic import TrafficDensity
-from envs.simulation import World
-from envs.world.network import STOP
-from envs.world.signals import LightState, WalkState
-from envs.world.town import make_town
+from letfuser_bench.envs.actors.collision import CollisionClass, overlapping_pairs
+from letfuser_bench.envs.actors.ego import EgoState
+from letfuser_bench.envs.actors.pedestrians import PedState
+from letfuser_bench.envs.actors.traffic import TrafficDensity
+from letfuser_bench.envs.simulation import World
+from letfuser_bench.envs.world.network import STOP
+from letfuser_bench.envs.world.signals import LightState, WalkState
+from letfuser_bench.envs.world.town import make_town
 
 
 def _world(seed: int = 0, town: str = "town05", density: TrafficDensity | None = None) -> World:
@@ -42,7 +42,8 @@ def five_minutes() -> dict:
         pairs = overlapping_pairs(fp)
         if len(pairs):
             cls = fp.cls[pairs]
-            stats["npc_pairs"] += int(np.sum((cls[:, 0] == CollisionClass.VEHICLE) & (cls[:, 1] == CollisionClass.VEHICLE)))
+            stats["npc_pairs"] += int(np.sum((cls[:, 0] == CollisionClass.VEHICLE)
+                                             & (cls[:, 1] == CollisionClass.VEHICLE)))
             stats["ped_hits"] += int(np.sum(cls[:, 0] != cls[:, 1]))
         idx = ped.active
         crossing = idx[ped.state[idx] == PedState.CROSS]
@@ -104,7 +105,8 @@ def _trajectory(seed: int, steps: int = 200) -> np.ndarray:
         w.step(0.0, 0.0, 1.0)
         v = w.traffic.vehicles
         idx = v.active
-        out.append(np.concatenate([v.uid[idx], v.x[idx], v.y[idx], w.traffic.pedestrians.x[w.traffic.pedestrians.active]]))
+        out.append(np.concatenate([v.uid[idx], v.x[idx], v.y[idx],
+                                   w.traffic.pedestrians.x[w.traffic.pedestrians.active]]))
     return np.concatenate(out)
 
 
@@ -122,7 +124,7 @@ def test_density_is_held_near_the_ego() -> None:
     d = TrafficDensity(vehicles=20, cyclists=4, pedestrians=10, radius=120.0)
     w = _world(1, density=d)
     v = w.traffic.vehicles
-    from envs.actors.kinds import Kind
+    from letfuser_bench.envs.actors.kinds import Kind
     idx = v.active
     assert np.sum(v.kind[idx] != Kind.CYCLIST) == 20
     assert np.sum(v.kind[idx] == Kind.CYCLIST) == 4

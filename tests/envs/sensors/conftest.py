@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import pytest
 
-from envs.sensors.renderer import CameraRenderer, PreparedScene
-from envs.sensors.testing_scene import add_ground_grid, make_test_town
-from envs.world.geometry import MeshBuilder
+from letfuser_bench.envs.sensors.renderer import CameraRenderer, PreparedScene
+from letfuser_bench.envs.sensors.testing_scene import add_ground_grid, make_test_town
+from letfuser_bench.envs.world.geometry import MeshBuilder
 
 
 @pytest.fixture(scope="session")

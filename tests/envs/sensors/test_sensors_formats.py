@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from envs.sensors.carla_format import (
+from letfuser_bench.envs.sensors.carla_format import (
     bgra_to_rgb,
     decode_depth,
     decode_semantic,
@@ -13,7 +13,7 @@ from envs.sensors.carla_format import (
     rgb_to_bgra,
     semantic_palette_bgra,
 )
-from envs.sensors.letfuser_rig import build_strip, depth_strip, rgb_strip, semantic_strip, strip_crop
+from letfuser_bench.envs.sensors.letfuser_rig import build_strip, depth_strip, rgb_strip, semantic_strip, strip_crop
 
 
 def test_depth_round_trip_within_a_millimetre():

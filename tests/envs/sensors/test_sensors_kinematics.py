@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from envs.sensors.kinematics import (
+from letfuser_bench.envs.sensors.kinematics import (
     EgoKinematics,
     compass_from_yaw,
     gnss_from_location,
@@ -15,7 +15,7 @@ from envs.sensors.kinematics import (
     read_imu,
     read_speedometer,
 )
-from envs.sensors.transforms import Mount
+from letfuser_bench.envs.sensors.transforms import Mount
 
 
 @pytest.mark.parametrize("ref", [(0.0, 0.0), (49.0, 8.0), (-33.9, 151.2)])

@@ -6,12 +6,12 @@ import math
 import numpy as np
 import pytest
 
-from envs.sensors.lighting import Lighting, random_lighting
-from envs.sensors.renderer import CameraRenderer, PreparedScene
-from envs.sensors.testing_scene import EgoPose, add_ground_grid, box_set
-from envs.sensors.transforms import Mount, sensor_world_pose
-from envs.world.geometry import BoxSet, MeshBuilder
-from envs.world.semantics import Tag
+from letfuser_bench.envs.sensors.lighting import Lighting, random_lighting
+from letfuser_bench.envs.sensors.renderer import CameraRenderer, PreparedScene
+from letfuser_bench.envs.sensors.testing_scene import EgoPose, add_ground_grid, box_set
+from letfuser_bench.envs.sensors.transforms import Mount, sensor_world_pose
+from letfuser_bench.envs.world.geometry import BoxSet, MeshBuilder
+from letfuser_bench.envs.world.semantics import Tag
 
 W, H, FOV = 320, 160, 60.0
 F = W / (2 * math.tan(math.radians(FOV) / 2))  # 277.13 px
@@ -358,7 +358,7 @@ def test_sky_gradient_from_horizon_to_zenith(cam320):
 
 
 def test_empty_scene_is_all_sky():
-    from envs.world.geometry import Mesh
+    from letfuser_bench.envs.world.geometry import Mesh
 
     out = CameraRenderer(PreparedScene(Mesh.empty()), 64, 32, 90.0).render_mounts(ORIGIN, [Mount(z=2.0)])
     assert np.all(out.semantic == Tag.SKY) and np.all(out.depth == 1000.0) and np.all(out.bgra[..., 3] == 255)
@@ -373,7 +373,7 @@ def test_renderer_rejects_bad_cameras(ground_scene):
 
 def test_ego_pitch_tilts_the_cameras(cam320):
     """A nose-up ego (pitch > 0) moves the horizon down in a level-mounted camera."""
-    from envs.sensors.kinematics import EgoKinematics
+    from letfuser_bench.envs.sensors.kinematics import EgoKinematics
 
     flat = cam320.render_mounts(EgoKinematics(0, 0, 0, 0), [RIG[1]])
     up = cam320.render_mounts(EgoKinematics(0, 0, 0, 0, pitch=math.radians(5.0)), [RIG[1]])

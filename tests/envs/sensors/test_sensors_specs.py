@@ -1,10 +1,12 @@
 """Sensor dict validation: every bad case names the sensor and the field."""
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
-from envs.sensors.letfuser_rig import LETFUSER_RIG, LETFUSER_RIG_DICTS
-from envs.sensors.specs import (
+from letfuser_bench.envs.sensors.letfuser_rig import LETFUSER_RIG, LETFUSER_RIG_DICTS
+from letfuser_bench.envs.sensors.specs import (
     CameraSpec,
     GnssSpec,
     ImuSpec,
@@ -16,7 +18,7 @@ from envs.sensors.specs import (
     parse_sensor_specs,
     spec_to_dict,
 )
-from envs.sensors.transforms import Mount
+from letfuser_bench.envs.sensors.transforms import Mount
 
 
 def cam(**over):
@@ -36,7 +38,7 @@ def test_camera_dict_parses_to_a_frozen_spec():
     s = parse_sensor_spec(cam())
     assert isinstance(s, CameraSpec) and s.kind == "rgb"
     assert s.mount == Mount(1.3, 0.0, 2.3, 0.0, 0.0, 0.0) and (s.width, s.height, s.fov) == (320, 160, 60.0)
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         s.width = 10  # frozen
     assert spec_to_dict(s) == {**cam(), "fov": 60.0}
 

@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from envs.sensors.carla_format import decode_depth, decode_semantic
-from envs.sensors.kinematics import EgoKinematics, location_from_gnss
-from envs.sensors.letfuser_rig import (
+from letfuser_bench.envs.sensors.carla_format import decode_depth, decode_semantic
+from letfuser_bench.envs.sensors.kinematics import EgoKinematics, location_from_gnss
+from letfuser_bench.envs.sensors.letfuser_rig import (
     LETFUSER_RIG,
     LETFUSER_RIG_WITH_SEMANTICS_DICTS,
     depth_strip,
@@ -16,12 +16,12 @@ from envs.sensors.letfuser_rig import (
     semantic_strip,
     strips_from_input_data,
 )
-from envs.sensors.renderer import PreparedScene
-from envs.sensors.specs import SensorSpecError
-from envs.sensors.suite import SensorSuite
-from envs.sensors.testing_scene import add_ground_grid
-from envs.world.geometry import MeshBuilder
-from envs.world.semantics import Tag
+from letfuser_bench.envs.sensors.renderer import PreparedScene
+from letfuser_bench.envs.sensors.specs import SensorSpecError
+from letfuser_bench.envs.sensors.suite import SensorSuite
+from letfuser_bench.envs.sensors.testing_scene import add_ground_grid
+from letfuser_bench.envs.world.geometry import MeshBuilder
+from letfuser_bench.envs.world.semantics import Tag
 
 
 def test_letfuser_rig_reads_in_leaderboard_format(town, town_scene):

@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from envs.world.network import SIGNAL
-from envs.world.signals import LightState, SignalTiming, TrafficLights, WalkState
-from envs.world.town import make_town
+from letfuser_bench.envs.world.network import SIGNAL
+from letfuser_bench.envs.world.signals import LightState, SignalTiming, TrafficLights, WalkState
+from letfuser_bench.envs.world.town import make_town
 
 
 @pytest.fixture(scope="module")

@@ -3,10 +3,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.simulation import World
-from envs.actors.ego import EgoState
-from envs.world.signals import LightState
-from envs.world.topdown import TopDownRenderer
+from letfuser_bench.envs.actors.ego import EgoState
+from letfuser_bench.envs.simulation import World
+from letfuser_bench.envs.world.topdown import TopDownRenderer
 
 
 def test_topdown_shows_lights_actors_and_the_ego() -> None:

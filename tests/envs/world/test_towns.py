@@ -6,11 +6,11 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from envs.world.network import DIVERGE, MERGE, SIGNAL, STOP, build_road_graph
-from envs.world.semantics import Tag
-from envs.world.sidewalks import build_sidewalks
-from envs.world.town import EVAL_TOWN, TOWN_NAMES, TRAIN_TOWNS, make_town
-from envs.world.town_specs import TOWN_SPECS, town_plan
+from letfuser_bench.envs.world.network import DIVERGE, MERGE, SIGNAL, STOP, build_road_graph
+from letfuser_bench.envs.world.semantics import Tag
+from letfuser_bench.envs.world.sidewalks import build_sidewalks
+from letfuser_bench.envs.world.town import EVAL_TOWN, TOWN_NAMES, TRAIN_TOWNS, make_town
+from letfuser_bench.envs.world.town_specs import TOWN_SPECS, town_plan
 
 
 def test_unknown_town_lists_valid_names() -> None:

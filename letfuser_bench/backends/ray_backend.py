@@ -1,0 +1,214 @@
+"""The Ray backend: each route job a Ray task, on one machine or a cluster.
+
+* **Seeding.** A task runs the same :class:`~letfuser_bench.evaluator.RouteJob` the local
+  backend runs (its seed comes from the run seed and the route's index, never from where it
+  runs), through the same drive loop, so its record equals a ``--workers 1`` record (but
+  for the wall-clock ``duration_system``).
+* **Supervision.** Inside the task the route runs in a child process under the local
+  :class:`~letfuser_bench.backends.supervisor.Supervisor` (one slot, kept between the tasks
+  a Ray worker runs): an agent that overruns the agent timeout is killed, an agent that
+  kills its process is recorded, exactly as locally. The child dies with the Ray worker
+  (``PR_SET_PDEATHSIG``), so a cancelled or lost task leaves no process behind.
+* **Progress.** Tasks send ``(index, rc, sim_s)`` messages, at most :data:`FORWARD_EVERY_S`
+  apart, to a :class:`ProgressSink` actor (no CPU) that the driver drains while it waits.
+  A task never waits on them: a task blocked in ``ray.get`` lends its CPU to another task,
+  and a third route would then share the two cores of two.
+* **Worker faults.** A task whose worker or node is lost (any ``RayError`` but a
+  ``RayTaskError``: ``WorkerCrashedError``, ``NodeDiedError``, ``OutOfMemoryError``, ...)
+  is submitted again, at most :data:`MAX_RETRIES` times; then the route is recorded as the
+  leaderboard records a crashed simulation (``Failed - Simulation crashed``, which stops the
+  run; ``--resume`` runs it again). Ray's own retries are off (``max_retries=0``) so that the
+  count is the driver's. A ``RayTaskError`` is the harness failing: an internal error.
+* **The results file** is written by the driver alone (:func:`letfuser_bench.backends.run_jobs`).
+"""
+from __future__ import annotations
+
+import collections
+import logging
+import os
+import socket
+import time
+from collections.abc import Iterator, Sequence
+from typing import Any
+
+from letfuser_bench.backends.options import AgentRef, BackendError, BackendOptions
+from letfuser_bench.backends.supervisor import ProgressFn, Supervisor, WorkerFailure, fault_outcome
+from letfuser_bench.evaluator import RouteJob, RouteOutcome
+from letfuser_bench.scoring.statistics import Failure
+
+__all__ = ["import_ray", "connect", "ray_outcomes", "route_task", "MAX_RETRIES", "FORWARD_EVERY_S"]
+
+MAX_RETRIES = 2
+"""Times a route whose Ray worker was lost is run again before it is recorded as crashed."""
+FORWARD_EVERY_S = 0.5
+"""Least wall time between two progress messages a task forwards to the driver [s]."""
+
+WORKER_NICENESS_ENV = "RAY_worker_niceness"
+"""Ray's setting of its workers' niceness (Ray's default: 15); a local instance gets 0, as the
+local backend's workers have, unless the environment sets it."""
+
+_connected_here = False  # this process called ray.init (connect), so it calls ray.shutdown
+_task_supervisors: dict[str, Supervisor] = {}  # in a Ray worker: agent spec → its one-slot supervisor
+
+
+def import_ray() -> Any:
+    """The ``ray`` module, or a BackendError saying how to install it."""
+    try:
+        import ray
+    except ImportError:
+        raise BackendError("--backend ray: Ray is not installed in this environment; install the extra with "
+                           "pip install -e '.[ray]' (or pick --backend local)") from None
+    return ray
+
+
+def connect(options: BackendOptions) -> None:
+    """Join the Ray cluster ``options.address`` names (None: start a local instance with this
+    machine's cores), unless this process already is connected. BackendError if it cannot."""
+    global _connected_here
+    ray = import_ray()
+    if ray.is_initialized():
+        return
+    kwargs: dict[str, Any] = {"include_dashboard": False, "logging_level": logging.WARNING,
+                              "configure_logging": True, "log_to_driver": True}
+    if options.address not in (None, "auto"):
+        _check_reachable(options.address)
+    try:
+        if options.address is None:
+            # Ray runs its workers at niceness 15 by default: on a shared machine the routes would then
+            # yield to every other process, which the local backend's workers do not (docs/cluster.md)
+            os.environ.setdefault(WORKER_NICENESS_ENV, "0")
+            ray.init(address="local", num_cpus=os.cpu_count() or 1, **kwargs)  # a new instance, never a found one
+        else:
+            ray.init(address=options.address, **kwargs)
+    except Exception as exc:  # noqa: BLE001 - ConnectionError, ValueError, RuntimeError, ...
+        where = "a local Ray instance" if options.address is None else f"the Ray cluster at {options.address}"
+        first = " ".join(str(exc).split())[:200]
+        raise BackendError(f"--backend ray: cannot reach {where} ({type(exc).__name__}: {first}); start its head "
+                           "with ray start --head (docs/cluster.md) or leave --address out") from None
+    _connected_here = True
+
+
+REACH_TIMEOUT_S = 5.0
+"""How long to wait for a head node's port to accept a TCP connection [s] (``ray.init`` itself
+retries an unreachable address for minutes)."""
+
+
+def _check_reachable(address: str) -> None:
+    """BackendError unless ``HOST:PORT`` accepts a TCP connection within :data:`REACH_TIMEOUT_S`."""
+    host, _, port = address.rpartition(":")
+    try:
+        with socket.create_connection((host.strip("[]"), int(port)), timeout=REACH_TIMEOUT_S):
+            pass
+    except OSError as exc:
+        raise BackendError(f"--address {address}: no Ray head answers there ({exc.strerror or exc}); start one "
+                           "with ray start --head --port PORT (docs/cluster.md), or leave --address out") from None
+
+
+def disconnect() -> None:
+    """``ray.shutdown()`` if :func:`connect` connected this process (a local instance it started
+    stops with it)."""
+    global _connected_here
+    if _connected_here:
+        import ray
+
+        ray.shutdown()
+        _connected_here = False
+
+
+def route_task(job: RouteJob, spec: str, sink: Any) -> RouteOutcome:
+    """The body of one Ray task: run ``job`` under this Ray worker's supervisor, forwarding
+    progress to ``sink`` (a :class:`ProgressSink` actor); the outcome."""
+    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+    supervisor = _task_supervisors.get(spec)
+    if supervisor is None:
+        from letfuser_bench.agent_loader import resolve_agent
+
+        supervisor = _task_supervisors[spec] = Supervisor(AgentRef(resolve_agent(spec).cls, spec), 1)
+    last = [0.0]
+
+    def forward(index: int, rc: float, sim_s: float) -> None:
+        now = time.monotonic()
+        if now - last[0] >= FORWARD_EVERY_S:
+            last[0] = now
+            sink.report.remote(index, rc, sim_s)  # no ray.get: a blocked task would lend its CPU away
+
+    (_, outcome), = list(supervisor.run([job], forward))
+    return outcome
+
+
+class ProgressSink:
+    """The Ray actor (no CPU) that collects the tasks' progress messages for the driver."""
+
+    def __init__(self) -> None:
+        self.items: list[tuple[int, float, float]] = []
+
+    def report(self, index: int, rc: float, sim_s: float) -> None:
+        """A task's message: job ``index`` at ``rc`` [%] after ``sim_s`` simulated seconds."""
+        self.items.append((index, rc, sim_s))
+
+    def drain(self) -> list[tuple[int, float, float]]:
+        """Every message since the last drain, oldest first."""
+        out, self.items = self.items, []
+        return out
+
+
+def _drain(ray: Any, sink: Any, progress: ProgressFn | None) -> None:
+    try:
+        items = ray.get(sink.drain.remote())
+    except Exception:  # noqa: BLE001 - progress is best effort; the outcomes are what count
+        return
+    if progress is not None:
+        for index, rc, sim_s in items:
+            progress(index, rc, sim_s)
+
+
+def ray_outcomes(jobs: Sequence[RouteJob], agent: AgentRef, options: BackendOptions,
+                 progress: ProgressFn | None = None) -> Iterator[tuple[int, RouteOutcome]]:
+    """``(index, outcome)`` of every job as its task ends (module docstring). Closing the
+    iterator cancels the tasks still running; a Ray instance this process started stops."""
+    ray = import_ray()
+    connect(options)
+    pending: dict[Any, RouteJob] = {}
+    sink = None
+    try:
+        sink = ray.remote(num_cpus=0)(ProgressSink).remote()
+        task = ray.remote(num_cpus=1, max_retries=0)(route_task)
+        attempts: collections.Counter[int] = collections.Counter()
+
+        def submit(job: RouteJob) -> None:
+            attempts[job.index] += 1
+            pending[task.remote(job, agent.spec, sink)] = job
+
+        for job in jobs:
+            submit(job)
+        while pending:
+            ready, _ = ray.wait(list(pending), num_returns=1, timeout=FORWARD_EVERY_S)
+            _drain(ray, sink, progress)
+            for ref in ready:
+                job = pending.pop(ref)
+                try:
+                    outcome = ray.get(ref)
+                except ray.exceptions.RayTaskError as exc:
+                    raise WorkerFailure(f"route {job.route.id} (record {job.index}): the harness failed in its Ray "
+                                        f"task:\n{exc}") from None
+                except ray.exceptions.RayError as exc:
+                    if attempts[job.index] <= MAX_RETRIES:
+                        submit(job)
+                        continue
+                    first = " ".join(str(exc).split())[:300]
+                    outcome = fault_outcome(job, Failure.SIMULATION_CRASHED,
+                                            f"the Ray worker running the route was lost {attempts[job.index]} times "
+                                            f"({type(exc).__name__}: {first})")
+                yield job.index, outcome
+    finally:
+        for ref in pending:
+            try:
+                ray.cancel(ref, force=True)
+            except Exception:  # noqa: BLE001 - already gone
+                pass
+        if sink is not None:
+            try:
+                ray.kill(sink)
+            except Exception:  # noqa: BLE001 - already gone
+                pass
+        disconnect()

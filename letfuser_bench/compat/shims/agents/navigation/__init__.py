@@ -1,0 +1,1 @@
+"""``agents.navigation`` (LeTFuser bench's shim)."""

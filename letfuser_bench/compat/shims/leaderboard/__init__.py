@@ -1,0 +1,1 @@
+"""``leaderboard`` (CARLA leaderboard 1.0) as far as an agent imports it: LeTFuser bench's shim."""

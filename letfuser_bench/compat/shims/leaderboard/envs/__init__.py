@@ -1,0 +1,1 @@
+"""``leaderboard.envs`` (LeTFuser bench's shim)."""

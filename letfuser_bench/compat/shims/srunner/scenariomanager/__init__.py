@@ -1,0 +1,1 @@
+"""``srunner.scenariomanager`` (LeTFuser bench's shim)."""
