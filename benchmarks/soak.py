@@ -11,8 +11,9 @@ script writes next to the agent), and evaluates it with ``python -m letfuser_ben
 * the soak: the same command, killed ``--kills`` times (SIGKILL to its whole process group; it
   runs in a session of its own) and continued with ``--resume`` after each kill, then to the end.
   Each segment is killed after the CLI's start-up time (the reference's wall time less the
-  route time it prints) plus a seeded uniform 0.3-1.5 × (the reference's route time / (K + 1)),
-  so most kills land mid-route and some before the segment's first record.
+  route time it prints) plus a seeded uniform 0.3-1.5 × G, G being the reference's route time
+  for the routes still without a record, shared among the kills left (+1), so that most kills
+  land mid-route and the run rarely ends before its last kill (then fewer kills are counted).
 
 Behaviours, in a fixed cycle over the route index (of every 20 routes: 14 drive, 2 raise, and
 one each of the others):
@@ -64,7 +65,6 @@ import os
 import random
 import re
 import signal
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -102,7 +102,6 @@ AGENT_SOURCE = textwrap.dedent('''
     import json
     import os
     import sys
-    import time
     from pathlib import Path
 
     from letfuser_bench.agents.base import AutonomousAgent, VehicleControl
@@ -490,7 +489,8 @@ def soak(args: argparse.Namespace, folder: Path) -> int:
                 break
             time.sleep(0.25)
         if ours:
-            problems.append(f"{len(ours)} process(es) left behind {when}: " + "; ".join(f"{p} {c[:160]}" for p, c in ours))
+            listing = "; ".join(f"{p} {c[:160]}" for p, c in ours)
+            problems.append(f"{len(ours)} process(es) left behind {when}: {listing}")
             leftover_log.append(f"== {when}")
             leftover_log.extend(f"{p} {c}" for p, c in ours)
             for pid, _ in ours:  # processes of our own runs: end them so the next phase is clean
@@ -531,7 +531,6 @@ def soak(args: argparse.Namespace, folder: Path) -> int:
     m = re.search(r"routes in ([0-9.]+) s wall", (folder / "reference.out").read_text())
     routes_wall = float(m.group(1)) if m else ref_wall
     startup = max(0.0, ref_wall - routes_wall)  # the CLI's own start (imports, checks) before the first route
-    mean_gap = routes_wall / (args.kills + 1)
     last_count = 0
     for attempt in range(args.kills + 1):
         resume = soak_path.exists()
@@ -545,6 +544,8 @@ def soak(args: argparse.Namespace, folder: Path) -> int:
             rc = run.wait()
             killed = False
         else:
+            # the route time still to run (the reference's, pro rata), shared among the kills left
+            mean_gap = routes_wall * (n - last_count) / n / (args.kills - attempt + 1)
             delay = startup + rng.uniform(0.3, 1.5) * mean_gap
             try:
                 rc = run.wait(timeout=delay)

@@ -16,16 +16,17 @@ import concurrent.futures
 import sys
 import time
 import traceback
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 
+from letfuser_bench.agent_loader import instantiate_agent
 from letfuser_bench.agents.base import Location, RoadOption, Rotation, Transform, VehicleControl
+from letfuser_bench.callbacks import ControlHook, DriveCallback, RouteEnd, RouteStart, Tick, VideoRecorder
 from letfuser_bench.envs.driving_env import DrivingEnv, RouteSpec
 from letfuser_bench.envs.sensors import gnss_from_location
-from letfuser_bench.agent_loader import instantiate_agent
-from letfuser_bench.callbacks import ControlHook, DriveCallback, RouteEnd, RouteStart, Tick, VideoRecorder
 from letfuser_bench.routes import PlannedRoute
 from letfuser_bench.scoring.criteria import RouteMonitor
 from letfuser_bench.scoring.rules import RuleSet, get_ruleset
@@ -223,7 +224,8 @@ def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None]
             try:
                 control = future.result(timeout=job.agent_timeout)
             except concurrent.futures.TimeoutError:
-                failure, error = Failure.AGENT_CRASHED, f"run_step took longer than the agent timeout ({job.agent_timeout:g} s)"
+                failure = Failure.AGENT_CRASHED
+                error = f"run_step took longer than the agent timeout ({job.agent_timeout:g} s)"
                 break
             except Exception as exc:  # noqa: BLE001 - agent code
                 failure = Failure.AGENT_CRASHED

@@ -64,28 +64,37 @@ class SharedPhase:
     """One worker's phase, in shared memory: written by the worker, read by its supervisor.
 
     Slots (doubles): phase (:class:`Phase`), the ``time.monotonic()`` it began at [s], the
-    job's record index (-1: none), the last simulated time ``run_step`` saw [s].
-    Single-word writes; the reader tolerates a torn pair (it only compares times).
+    job's record index (-1: none), the last simulated time ``run_step`` saw [s], and a
+    sequence count that makes the (phase, start) pair a seqlock: a writer makes it odd,
+    writes the pair, makes it even again; :meth:`snapshot` reads until it sees the same
+    even count before and after. A torn pair (the phase of one call with the start of
+    another) would make a call look older than it is and kill a worker that is on time.
     """
 
     def __init__(self, ctx: Any = None) -> None:
         ctx = ctx or mp
-        self._slots = ctx.RawArray("d", [float(Phase.IDLE), time.monotonic(), -1.0, 0.0])
+        self._slots = ctx.RawArray("d", [float(Phase.IDLE), time.monotonic(), -1.0, 0.0, 0.0])
         self.active_calls = 0  # agent calls running now, in the worker's own process (not shared)
         self._calls_lock = threading.Lock()
+        self._write_lock = threading.Lock()  # the agent's thread and the loop's both write the pair
 
     # the worker's side ------------------------------------------------------------
     def set(self, phase: Phase) -> tuple[float, float]:
         """Enter ``phase`` now; returns the (phase, start) it replaces (for :meth:`restore`)."""
-        before = (self._slots[0], self._slots[1])
-        self._slots[1] = time.monotonic()
-        self._slots[0] = float(phase)
+        with self._write_lock:
+            before = (self._slots[0], self._slots[1])
+            self._write_pair(float(phase), time.monotonic())
         return before
 
     def restore(self, before: tuple[float, float]) -> None:
         """Go back to a (phase, start) pair from :meth:`set`."""
-        self._slots[1] = before[1]
-        self._slots[0] = before[0]
+        with self._write_lock:
+            self._write_pair(*before)
+
+    def _write_pair(self, phase: float, start: float) -> None:
+        self._slots[4] += 1.0  # odd: a write is under way
+        self._slots[0], self._slots[1] = phase, start
+        self._slots[4] += 1.0
 
     def begin_job(self, index: int) -> None:
         """A job starts: harness phase, record ``index``, simulated time 0."""
@@ -103,18 +112,28 @@ class SharedPhase:
         with self._calls_lock:
             self.active_calls += step
 
-    def __getstate__(self) -> dict[str, Any]:  # spawned workers: the lock is not picklable
+    def __getstate__(self) -> dict[str, Any]:  # spawned workers: the locks are not picklable
         return {"_slots": self._slots, "active_calls": 0}
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         self.__dict__.update(state)
         self._calls_lock = threading.Lock()
+        self._write_lock = threading.Lock()
 
     def set_sim_time(self, seconds: float) -> None:
         """The simulated time the agent was handed [s]."""
         self._slots[3] = float(seconds)
 
     # the supervisor's side --------------------------------------------------------
+    def snapshot(self) -> tuple[Phase, float]:
+        """(phase, ``time.monotonic()`` it began at [s]), read consistently (the seqlock)."""
+        while True:
+            count = self._slots[4]
+            phase, start = self._slots[0], self._slots[1]
+            if count % 2.0 == 0.0 and self._slots[4] == count:
+                return Phase(int(phase)), float(start)
+            time.sleep(0)  # a write is under way in the worker: it takes microseconds
+
     @property
     def phase(self) -> Phase:
         """The phase now."""

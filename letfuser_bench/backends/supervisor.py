@@ -205,7 +205,7 @@ class Supervisor:
         except (EOFError, OSError):
             pass  # the pipe broke: the worker died; judged below
         wall = time.monotonic() - run.started
-        phase, since = worker.phase.phase, worker.phase.since
+        phase, since = worker.phase.snapshot()
         if not worker.process.is_alive() or worker.conn.closed:
             worker.process.join(STOP_WAIT_S)
             how = _exit_text(worker.process.exitcode)

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+from letfuser_bench.backends.guard import Phase, SharedPhase
+
 FAULT_TICK = 5
 
 ROUTE_XML = ('<routes>' + ''.join(
@@ -277,3 +279,29 @@ def test_an_unreachable_ray_head_is_bad_input_within_seconds(tmp_path: Path,
     lines = [line for line in err.splitlines() if line.strip() and not line.startswith("[")]  # Ray's own log lines
     assert status == 2 and len(lines) == 1 and "no Ray head answers" in lines[0], err
     assert data is None and wall < 30
+
+
+def _flip_phase(phase, seconds: float) -> None:
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        phase.restore(phase.set(Phase.AGENT))
+
+
+def test_the_supervisor_never_reads_a_torn_phase() -> None:
+    """A worker enters and leaves run_step while its supervisor reads the (phase, start) pair:
+    the phase of one call beside the start of an older one made a call on time look overdue
+    (the soak test caught drives killed as agent timeouts). The seqlock read never tears."""
+    ctx = mp.get_context("fork")
+    phase = SharedPhase(ctx)
+    phase.begin_job(0)
+    time.sleep(1.2)  # the harness phase, whose start a torn read would pair with AGENT, is old now
+    writer = ctx.Process(target=_flip_phase, args=(phase, 2.5))
+    writer.start()
+    torn = reads = 0
+    end = time.monotonic() + 2.0
+    while time.monotonic() < end:
+        which, since = phase.snapshot()
+        reads += 1
+        torn += which == Phase.AGENT and time.monotonic() - since > 1.0
+    writer.join()
+    assert reads > 1000 and torn == 0

@@ -189,7 +189,8 @@ def test_resume_refuses_a_file_made_with_other_weights_or_config(tmp_path: Path)
 
         class Weighted(AutonomousAgent):
             def setup(self, path_to_conf_file):
-                self.weights = Path(path_to_conf_file).parent / json.loads(Path(path_to_conf_file).read_text())["weights"]
+                config = Path(path_to_conf_file)
+                self.weights = config.parent / json.loads(config.read_text())["weights"]
 
             def sensors(self):
                 return [{"type": "sensor.speedometer", "id": "speed"}]
@@ -242,7 +243,8 @@ def test_nan_control_is_recorded_as_an_agent_error(tmp_path: Path) -> None:
 
 def test_still_agent_times_out_with_zero_completion(tmp_path: Path) -> None:
     out = tmp_path / "still.json"
-    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0", "--agent", "still", "--results", str(out))
+    res = _cli("--scenario", "1WN", "--routes", "smoke", "--routes-subset", "0", "--agent", "still",
+               "--results", str(out))
     assert res.returncode == 0, res.stderr
     rec = json.loads(out.read_text())["_checkpoint"]["records"][0]
     assert rec["status"] == "Failed - Agent timed out"
@@ -315,7 +317,8 @@ def test_default_agent_is_the_shipped_letfuser_and_drives_a_smoke_route(tmp_path
     from letfuser_bench.run import agent_fingerprint
 
     # no --agent-config: the identity still pins the shipped weights, through the agent's fingerprint
-    assert data["_letfuser_bench"]["identity"]["agent_fingerprint"] == agent_fingerprint("", LeTFuserAgent("").fingerprint())
+    expected = agent_fingerprint("", LeTFuserAgent("").fingerprint())
+    assert data["_letfuser_bench"]["identity"]["agent_fingerprint"] == expected
     rec = data["_checkpoint"]["records"][0]
     assert rec["status"] not in ("Failed - Agent couldn't be set up", "Failed - Agent crashed",
                                  "Failed - Simulation crashed"), rec
