@@ -349,15 +349,26 @@ def main(argv: list[str] | None = None) -> int:
         return 1
 
 
+PREFLIGHT_IMPORT_WAIT_S = 300.0
+"""How long a spawned check may take to import the agent's module [s], before its setup is
+timed against ``--agent-timeout``."""
+
+
 def _preflight_child(target: type | str, config: str, conn) -> None:
     from letfuser_bench.agents.base import AgentInputError
 
     message, fingerprint = "", ""
+    torch = sys.modules.get("torch")
+    if torch is not None:  # a forked child of a process that ran torch: one thread, as the route workers
+        from letfuser_bench.evaluator import AGENT_TORCH_THREADS
+
+        torch.set_num_threads(AGENT_TORCH_THREADS)
     try:
         if isinstance(target, str):  # a spawned child: resolve the spec again
             from letfuser_bench.agent_loader import resolve_agent
 
             target = resolve_agent(target).cls
+        conn.send(("ready", ""))  # imports done: the agent timeout counts from here
         agent = target(config)
         try:
             fingerprint = str(agent.fingerprint()) if hasattr(agent, "fingerprint") else ""
@@ -371,7 +382,7 @@ def _preflight_child(target: type | str, config: str, conn) -> None:
         message = str(e)
     except BaseException:  # noqa: BLE001 - agent code (sys.exit() too): recorded per route as the leaderboard does
         pass
-    conn.send((message, fingerprint))
+    conn.send(("done", message, fingerprint))
     conn.close()
 
 
@@ -382,22 +393,27 @@ def _preflight(cls: type, config: str, name: str, timeout_s: float = 300.0, spec
 
     It runs in a forked child so that this process never starts torch's OpenMP threads,
     which a later fork of the route workers would inherit in a broken state (a hang). Where
-    this process has loaded torch already (``main`` called from a program that uses it), a
-    forked child could hang in torch's pool for that reason, so the child is spawned and
-    resolves ``spec`` itself.
+    this process has run torch already (``main`` called from a program that uses it), the
+    child works with one torch thread, as every route worker does, so it never enters the
+    thread pool it inherited. Off Linux the child is spawned and resolves ``spec`` itself.
     """
     import multiprocessing as mp
 
-    spawn = spec is not None and ("torch" in sys.modules or not sys.platform.startswith("linux"))
+    spawn = spec is not None and not sys.platform.startswith("linux")
     ctx = mp.get_context("spawn" if spawn else "fork")
     receiver, sender = ctx.Pipe(duplex=False)
     child = ctx.Process(target=_preflight_child, args=(spec if spawn else cls, config, sender), daemon=True)
     child.start()
     sender.close()
+    message, fingerprint = "", ""
     try:
-        message, fingerprint = receiver.recv() if receiver.poll(timeout_s) else ("", "")
+        first = receiver.recv() if receiver.poll(PREFLIGHT_IMPORT_WAIT_S if spawn else timeout_s) else None
+        if first is not None and first[0] == "ready":  # a spawned child's imports took their time
+            first = receiver.recv() if receiver.poll(timeout_s) else None
+        if first is not None and first[0] == "done":
+            message, fingerprint = first[1], first[2]
     except EOFError:  # the child died: the routes will record whatever kills the agent
-        message, fingerprint = "", ""
+        pass
     child.join(1.0)
     if child.is_alive():  # setup overran the agent timeout: the routes record it
         child.kill()
