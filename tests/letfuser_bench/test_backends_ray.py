@@ -19,6 +19,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.e2e  # a Ray head and whole drives: python -m pytest -m e2e
+
 ray = pytest.importorskip("ray", reason="the Ray tests need the extra: pip install -e '.[ray]'")
 
 ROUTE_XML = ('<routes><route id="0" town="Town05">'
