@@ -218,8 +218,11 @@ def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None]
         for cb in callbacks:
             cb.on_route_start(start)
         k = 0
+        game_time = sys.modules.get("srunner.scenariomanager.timer")  # a leaderboard agent's clock
         while failure is None and not monitor.done:
             input_data = info["input_data"]
+            if game_time is not None and hasattr(game_time, "GameTime"):
+                game_time.GameTime.on_carla_tick(float(env.world.time), int(env.world.frame))
             future = executor.submit(agent.run_step, input_data, float(env.world.time))
             try:
                 control = future.result(timeout=job.agent_timeout)

@@ -67,6 +67,7 @@ class SensorAgent(autonomous_agent.AutonomousAgent):
         if self.route is None:
             self.route = deque((self._local((p['lat'], p['lon'])), cmd) for p, cmd in self._global_plan)
         assert all(input_data[k][1].shape == (160, 320, 4) for k in ('rgb_left', 'rgb_front', 'rgb_right'))
+        assert GameTime.get_time() == timestamp, "the harness ticks scenario_runner's clock"
         self.times.append(GameTime.get_time())
         pos = self._local(input_data['gps'][1])
         compass = float(input_data['imu'][1][-1])
