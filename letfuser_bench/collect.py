@@ -1,6 +1,7 @@
 """Record expert driving as a training set: ``python -m letfuser_bench.collect``.
 
     python -m letfuser_bench.collect --towns train --scenario 1WN,1WA --out data/ [--routes ...] [--workers N]
+    python -m letfuser_bench.collect ... --backend ray [--address auto|HOST:PORT]   # one Ray task per route
 
 The privileged expert drives every route of the chosen route sets; every 10th
 tick (2 Hz) the LeTFuser rig is rendered and saved in the TransFuser 2022
@@ -45,6 +46,7 @@ import math
 import os
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
@@ -98,6 +100,11 @@ def parse_args(argv: list[str] | None) -> CollectOptions:
     ap.add_argument("--max-routes", default="0", help="at most this many routes per set and scenario (0 = all)")
     ap.add_argument("--noise", default="0", help="share of the drive under seeded steering bursts, 0 <= x < 1 "
                     "(recovery data; e.g. 0.2); 0 = the clean expert")
+    ap.add_argument("--backend", default="local", choices=("local", "ray"),
+                    help="local (--workers processes) or ray (one Ray task per route; pip install -e '.[ray]'; "
+                         "--out must be a folder every node sees)")
+    ap.add_argument("--address", default=None, metavar="auto|HOST:PORT",
+                    help="--backend ray: the cluster; default: a local Ray instance sized to this machine's cores")
     args = ap.parse_args(argv)
     scenarios = tuple(s for s in args.scenario.split(",") if s)
     for s in scenarios:
@@ -113,9 +120,52 @@ def parse_args(argv: list[str] | None) -> CollectOptions:
         noise = math.nan
     if not 0.0 <= noise < 1.0 or abs(noise * 100 - round(noise * 100)) > 1e-9:
         raise ValueError(f"--noise must be a share in [0, 1) in whole percent, e.g. 0.2; got {args.noise}")
+    address = _backend_address(args.backend, args.address)
     files = tuple(str(f) for f in _route_files(args.towns, args.routes))
     return CollectOptions(route_files=files, scenarios=scenarios, out=args.out, workers=workers, seed=seed,
-                          max_routes=max_routes, noise=noise)
+                          max_routes=max_routes, noise=noise, backend=args.backend, address=address)
+
+
+def _backend_address(backend: str, address: str | None) -> str | None:
+    """``--address`` checked against ``--backend`` (ValueError naming the problem); with
+    ``ray``, Ray must be importable."""
+    from letfuser_bench.backends import BackendError, check_address
+
+    try:
+        if backend != "ray":
+            if address is not None:
+                raise BackendError(f"--address {address}: only --backend ray reaches a cluster; add --backend ray")
+            return None
+        from letfuser_bench.backends.ray_backend import import_ray
+
+        import_ray()
+        return check_address(address) if address is not None else None
+    except BackendError as e:
+        raise ValueError(str(e)) from None
+
+
+def _results(options: CollectOptions, todo: list[CollectJob]) -> Iterator[tuple[str, int, str]]:
+    """``collect_route`` of every job, on the chosen backend, as each route finishes."""
+    if options.backend == "ray":
+        from letfuser_bench.backends import BackendOptions
+        from letfuser_bench.backends.ray_backend import LostTask, ray_map
+
+        for position, result in ray_map(collect_route, todo, BackendOptions("ray", address=options.address)):
+            if isinstance(result, LostTask):
+                job = todo[position]
+                yield f"{Path(job.route_file).stem} route {job.route_index} {job.scenario}", 0, "crashed"
+                print(f"warning: {Path(job.route_file).name} route {job.route_index} ({job.scenario}) not recorded: "
+                      f"{result.detail}; run the command again to record it", file=sys.stderr)
+            else:
+                yield result
+        return
+    if options.workers == 1:
+        yield from map(collect_route, todo)
+        return
+    import multiprocessing as mp
+
+    with mp.get_context("fork").Pool(options.workers, maxtasksperchild=4) as pool:
+        yield from pool.imap_unordered(collect_route, todo)
 
 
 def jobs(options: CollectOptions) -> list[CollectJob]:
@@ -142,19 +192,20 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, RouteFileError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    if options.backend == "ray":
+        from letfuser_bench.backends import BackendError, BackendOptions, prepare
+
+        try:
+            prepare(BackendOptions("ray", address=options.address))  # the cluster reached before any folder
+        except BackendError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
     Path(options.out).mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     frames = 0
     statuses: dict[str, int] = {}
     bar = tqdm(total=len(todo), unit="route", file=sys.stderr, dynamic_ncols=True)
-    if options.workers == 1:
-        results = map(collect_route, todo)
-    else:
-        import multiprocessing as mp
-
-        pool = mp.get_context("fork").Pool(options.workers, maxtasksperchild=4)
-        results = pool.imap_unordered(collect_route, todo)
-    for folder, n, status in results:
+    for folder, n, status in _results(options, todo):
         frames += n
         statuses[status] = statuses.get(status, 0) + 1
         bar.set_postfix_str(f"{Path(folder).name}: {n} frames, {status}")
@@ -163,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
     size = sum(p.stat().st_size for p in Path(options.out).rglob("*") if p.is_file())
     print(f"{len(todo)} routes ({', '.join(f'{v} {k}' for k, v in sorted(statuses.items()))}), {frames} frames, "
           f"{size / 1e6:.1f} MB in {options.out}, {time.perf_counter() - t0:.0f} s")
-    return 0
+    return 1 if statuses.get("crashed") else 0
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ no folder, no lock file).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import os
 import sys
@@ -137,6 +138,12 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--address", default=None, metavar="auto|HOST:PORT",
                     help="--backend ray: the cluster (auto, or a head node's HOST:PORT); default: a local Ray "
                          "instance sized to this machine's cores")
+    from letfuser_bench.backends.inference import SHARE_MODES
+
+    ap.add_argument("--shared-model", default="off", choices=SHARE_MODES,
+                    help="--backend local: off (each worker builds the agent's network), exact (one inference "
+                         "process serves every worker's network, results unchanged) or batched (it batches "
+                         "their run_step calls: faster, not bit-reproducible); agents that support it: letfuser")
     for flag in IGNORED_LEADERBOARD_FLAGS:
         ap.add_argument(flag, default=None, help=argparse.SUPPRESS)
     return ap
@@ -455,7 +462,7 @@ def _run(args: argparse.Namespace) -> int:
     reps = _int("repetitions", args.repetitions, 1, MAX_REPETITIONS)
     workers = _int("workers", args.workers, 1)
     agent_timeout = _seconds("agent-timeout", args.agent_timeout, MAX_AGENT_TIMEOUT_S)
-    backend = _backend_options(args.backend, args.address, workers)
+    backend = _backend_options(args.backend, args.address, workers, args.shared_model)
     try:
         resolved = resolve_agent(args.agent)
     except AgentSpecError as e:
@@ -508,16 +515,19 @@ def _run(args: argparse.Namespace) -> int:
         _remove_empty(created)
 
 
-def _backend_options(kind: str, address: str | None, workers: int) -> Any:
-    """``--backend`` / ``--address`` as ``backends.BackendOptions``; BadInput for an address
-    without Ray, a malformed address, or Ray not installed."""
+def _backend_options(kind: str, address: str | None, workers: int, shared_model: str = "off") -> Any:
+    """``--backend`` / ``--address`` / ``--shared-model`` as ``backends.BackendOptions``; BadInput
+    for an address without Ray, a malformed address, Ray not installed, or a shared model on Ray."""
     from letfuser_bench.backends import BackendError, BackendOptions, check_address
 
     try:
         if kind != "ray":
             if address is not None:
                 raise BackendError(f"--address {address}: only --backend ray reaches a cluster; add --backend ray")
-            return BackendOptions("local", workers)
+            return BackendOptions("local", workers, shared_model=shared_model)
+        if shared_model != "off":
+            raise BackendError(f"--shared-model {shared_model}: the inference server serves local workers only; "
+                               "drop it or use --backend local")
         from letfuser_bench.backends.ray_backend import import_ray
 
         import_ray()
@@ -641,7 +651,7 @@ def _evaluate(args: argparse.Namespace, run: CheckedRun) -> int:
     backend = run.backend or BackendOptions("local", workers)
     stopped = run_jobs(jobs, run.resolved.cls, run.resolved.spec, results, workers=workers, quiet=args.quiet,
                        on_outcome=_fault_printer() if args.debug >= 1 else None,
-                       backend=BackendOptions(backend.kind, workers, backend.address))
+                       backend=dataclasses.replace(backend, workers=workers))
     if not stopped:
         results.finish()
     print()

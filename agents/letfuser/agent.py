@@ -21,12 +21,13 @@ train one); both name the file.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
 from dataclasses import fields, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
@@ -41,6 +42,9 @@ from .planner import RoutePlanner, gps_to_metres, target_to_local
 from .runtime import tune_cpu_allocator
 from .sensors import DEFAULT_RIG, depth_strip, letfuser_sensors, rgb_strip
 from .weights import WeightsError, load_weights, training_hint
+
+if TYPE_CHECKING:
+    from letfuser_bench.backends.inference import RemoteModel
 
 
 def get_entry_point() -> str:
@@ -174,6 +178,43 @@ def controller_config(overrides: dict[str, Any]) -> ControllerConfig:
     return replace(ControllerConfig(), **values)
 
 
+NETWORK_KEYS = ("model", "model_options", "weights", "seed")
+"""The settings that make the network (the rest configure the controller and the process)."""
+RUN_STEP_OUTPUTS = ("waypoints", "steer", "throttle", "brake")
+"""The network outputs :meth:`LeTFuserAgent.run_step` uses: all that a shared network returns
+(``last_outputs`` then holds only these)."""
+
+
+def network_settings(settings: dict[str, Any]) -> dict[str, Any]:
+    """The part of checked agent settings that :func:`build_network` needs."""
+    return {k: settings[k] for k in NETWORK_KEYS}
+
+
+def build_network(settings: dict[str, Any], tune_allocator: bool = False) -> LeTFuser:
+    """The network of checked agent settings (:func:`network_settings`): built from its named
+    config with the seeded random init, the weights loaded, in eval mode. Picklable (with
+    ``functools.partial``), so that a shared inference server builds the same network;
+    ``tune_allocator``: apply :func:`tune_cpu_allocator` in the process that runs it."""
+    if tune_allocator:
+        tune_cpu_allocator()
+    model_cfg = named_config(settings["model"], **dict(settings["model_options"]))
+    with torch.random.fork_rng():
+        torch.manual_seed(int(settings["seed"]))
+        model = LeTFuser(model_cfg)
+    if settings["weights"] is not None:
+        load_weights(model, settings["weights"])
+    return model.eval()
+
+
+def network_key(settings: dict[str, Any]) -> str:
+    """The identity of the network of ``settings``: equal keys, equal networks (the weights by
+    their bytes' sha256, not by path)."""
+    net = network_settings(settings)
+    if net["weights"] is not None:
+        net["weights"] = _file_digest(net["weights"])
+    return hashlib.sha256(json.dumps(net, sort_keys=True, default=str).encode()).hexdigest()
+
+
 def _file_digest(path: str) -> str:
     """``"sha256:<hex>"`` of a file's bytes."""
     digest = hashlib.sha256()
@@ -214,12 +255,14 @@ class LeTFuserAgent(AutonomousAgent):
         if s["weights"] is not None and not Path(s["weights"]).is_file():
             # before building a large model for nothing
             raise WeightsError(s["weights"], "not found", training_hint(str(s["model"])))
-        with torch.random.fork_rng():
-            torch.manual_seed(int(s["seed"]))
-            self.model = LeTFuser(model_cfg)
-        if s["weights"] is not None:
-            load_weights(self.model, s["weights"])
-        self.model.eval()
+        from letfuser_bench.backends.inference import RemoteModel, shared_model_available
+
+        self.model: LeTFuser | RemoteModel
+        if shared_model_available():
+            factory = functools.partial(build_network, network_settings(s), tune_allocator=s["tune_allocator"])
+            self.model = RemoteModel(network_key(s), factory, keep=RUN_STEP_OUTPUTS)
+        else:
+            self.model = build_network(network_settings(s))
         self.controller = LeTFuserController(s["control_mode"], controller_config(s["controller"]))
         self.rig = DEFAULT_RIG
         self._planner: RoutePlanner | None = None

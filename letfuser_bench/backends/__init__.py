@@ -39,7 +39,7 @@ def _outcomes(options: BackendOptions, jobs: Sequence[RouteJob], agent: AgentRef
         return ray_outcomes(jobs, agent, options, progress)
     from letfuser_bench.backends.local import local_outcomes
 
-    return local_outcomes(jobs, agent, options.workers, progress)
+    return local_outcomes(jobs, agent, options.workers, progress, options.shared_model)
 
 
 def run_jobs(jobs: list[RouteJob], agent_cls: type, spec: str, results: Any, workers: int = 1, quiet: bool = False,

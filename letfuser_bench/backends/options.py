@@ -25,11 +25,15 @@ class BackendOptions:
         address: Ray backend: None (start a local Ray instance sized to this machine's cores,
             shut down at the end), ``"auto"`` (the cluster this machine belongs to) or
             ``"HOST:PORT"`` (a head node's GCS address).
+        shared_model: local backend: ``off`` (every worker builds its agent's network), ``exact``
+            or ``batched`` (one inference server runs the networks of all workers,
+            :mod:`letfuser_bench.backends.inference`).
     """
 
     kind: str = "local"
     workers: int = 1
     address: str | None = None
+    shared_model: str = "off"
 
 
 @dataclass(frozen=True)

@@ -28,7 +28,8 @@ import logging
 import os
 import socket
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 from letfuser_bench.backends.options import AgentRef, BackendError, BackendOptions
@@ -36,7 +37,8 @@ from letfuser_bench.backends.supervisor import ProgressFn, Supervisor, WorkerFai
 from letfuser_bench.evaluator import RouteJob, RouteOutcome
 from letfuser_bench.scoring.statistics import Failure
 
-__all__ = ["import_ray", "connect", "ray_outcomes", "route_task", "MAX_RETRIES", "FORWARD_EVERY_S"]
+__all__ = ["import_ray", "connect", "ray_outcomes", "ray_map", "LostTask", "route_task", "MAX_RETRIES",
+           "FORWARD_EVERY_S"]
 
 MAX_RETRIES = 2
 """Times a route whose Ray worker was lost is run again before it is recorded as crashed."""
@@ -209,6 +211,58 @@ def ray_outcomes(jobs: Sequence[RouteJob], agent: AgentRef, options: BackendOpti
         if sink is not None:
             try:
                 ray.kill(sink)
+            except Exception:  # noqa: BLE001 - already gone
+                pass
+        disconnect()
+
+
+@dataclass(frozen=True)
+class LostTask:
+    """What :func:`ray_map` yields for an item whose task was lost more than :data:`MAX_RETRIES`
+    times: the last loss, in words."""
+
+    detail: str
+
+
+def ray_map(func: Callable[[Any], Any], items: Sequence[Any], options: BackendOptions) -> Iterator[tuple[int, Any]]:
+    """``(position, func(item))`` for every item, each a Ray task (one CPU), in the order they
+    finish; a task whose Ray worker or node was lost runs again, at most :data:`MAX_RETRIES`
+    times, then yields a :class:`LostTask`. ``func`` must be a picklable top-level function that
+    gives the same result wherever it runs (``collect``'s route recorder). ``func`` raising is the
+    harness failing: WorkerFailure. Closing the iterator cancels the tasks still running."""
+    ray = import_ray()
+    connect(options)
+    pending: dict[Any, int] = {}
+    try:
+        task = ray.remote(num_cpus=1, max_retries=0)(func)
+        attempts: collections.Counter[int] = collections.Counter()
+
+        def submit(position: int) -> None:
+            attempts[position] += 1
+            pending[task.remote(items[position])] = position
+
+        for position in range(len(items)):
+            submit(position)
+        while pending:
+            ready, _ = ray.wait(list(pending), num_returns=1)
+            for ref in ready:
+                position = pending.pop(ref)
+                try:
+                    yield position, ray.get(ref)
+                except ray.exceptions.RayTaskError as exc:
+                    raise WorkerFailure(f"item {position} ({items[position]!r}): the harness failed in its Ray "
+                                        f"task:\n{exc}") from None
+                except ray.exceptions.RayError as exc:
+                    if attempts[position] <= MAX_RETRIES:
+                        submit(position)
+                        continue
+                    first = " ".join(str(exc).split())[:300]
+                    yield position, LostTask(f"its Ray worker was lost {attempts[position]} times "
+                                             f"({type(exc).__name__}: {first})")
+    finally:
+        for ref in pending:
+            try:
+                ray.cancel(ref, force=True)
             except Exception:  # noqa: BLE001 - already gone
                 pass
         disconnect()

@@ -56,6 +56,8 @@ class CollectOptions:
         seed: run seed (≥ 0; 0 = the clean recordings).
         max_routes: at most this many routes per file and scenario (0 = all).
         noise: share of the drive under seeded steering bursts, 0 ≤ noise < 1.
+        backend: ``local`` (``workers`` processes) or ``ray`` (one Ray task per route).
+        address: ``ray``: None (a local Ray instance), ``auto`` or a head node's ``HOST:PORT``.
     """
 
     route_files: tuple[str, ...]
@@ -65,6 +67,8 @@ class CollectOptions:
     seed: int = 0
     max_routes: int = 0
     noise: float = 0.0
+    backend: str = "local"
+    address: str | None = None
 
 
 @dataclass(frozen=True)

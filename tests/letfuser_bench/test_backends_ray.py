@@ -129,3 +129,20 @@ def test_a_killed_ray_worker_re_runs_its_route(head: str, tmp_path: Path, capsys
     if kills == 3:
         assert "lost 3 times" in record["meta"]["error"] and "Crashed" in err
     assert time.monotonic() - t0 < 120
+
+
+def test_collect_on_ray_writes_the_dataset_a_local_collect_writes(head: str, tmp_path: Path) -> None:
+    from letfuser_bench.collect import main as collect
+
+    route = tmp_path / "start.xml"
+    route.write_text(ROUTE_XML)
+    common = ["--routes", str(route), "--scenario", "1WN,1WA"]
+    assert collect([*common, "--out", str(tmp_path / "local")]) == 0
+    assert collect([*common, "--out", str(tmp_path / "ray"), "--backend", "ray", "--address", head]) == 0
+
+    def tree(root: Path) -> dict[str, bytes]:
+        return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+
+    local, on_ray = tree(tmp_path / "local"), tree(tmp_path / "ray")
+    assert len(local) > 8 and any(k.endswith("/done") for k in local)
+    assert on_ray == local

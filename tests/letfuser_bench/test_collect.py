@@ -194,3 +194,17 @@ def test_expert_decision_is_public_and_read_only(clean_route) -> None:
     d = ExpertDecision(4.0, False, False, True, False, False, (1.0, 2.0), 0.1)
     with pytest.raises(AttributeError):
         d.target_speed = 0.0  # type: ignore[misc]
+
+
+@pytest.mark.parametrize("flags, needle", [
+    (["--address", "auto"], "only --backend ray"),
+    (["--backend", "ray", "--address", "nohost"], "HOST:PORT"),
+])
+def test_collect_backend_flags_are_checked_before_anything_is_written(
+        tmp_path: Path, capsys, flags: list[str], needle: str) -> None:
+    pytest.importorskip("ray")
+    out = tmp_path / "data"
+    assert main(["--towns", "town05", "--out", str(out), *flags]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and needle in err[0]
+    assert not out.exists()
