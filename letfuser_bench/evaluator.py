@@ -27,6 +27,7 @@ from letfuser_bench.agents.base import Location, RoadOption, Rotation, Transform
 from letfuser_bench.callbacks import ControlHook, DriveCallback, RouteEnd, RouteStart, Tick, VideoRecorder
 from letfuser_bench.envs.driving_env import DrivingEnv, RouteSpec
 from letfuser_bench.envs.sensors import gnss_from_location
+from letfuser_bench.envs.sensors.weather import route_lighting
 from letfuser_bench.routes import PlannedRoute
 from letfuser_bench.scoring.criteria import RouteMonitor
 from letfuser_bench.scoring.rules import RuleSet, get_ruleset
@@ -145,7 +146,7 @@ def _record(job: RouteJob, rules: RuleSet, status: str, rc: float, events, lengt
             system: float) -> dict[str, Any]:
     return build_route_record(index=job.index, route_id=job.route.id, status=status, route_completion=rc,
                               events=events, route_length_m=length, duration_game_s=game,
-                              duration_system_s=system, ruleset=rules)
+                              duration_system_s=system, ruleset=rules, lane_length_m=job.route.dense.length)
 
 
 def run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None] | None = None,
@@ -182,7 +183,7 @@ def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None]
                callbacks: list[DriveCallback], hooks: tuple[ControlHook, ...]) -> RouteOutcome:
     rules = get_ruleset(job.ruleset)
     t_start = time.perf_counter()
-    length = job.route.dense.length
+    length = job.route.dense.keypoint_length  # the leaderboard's route_length (keypoint lines)
     setup = instantiate_agent(agent_cls, job.agent_config, sensor_track=job.sensor_track)
     if not setup.ok:
         rec = _record(job, rules, setup.status, 0.0, [], length, 0.0, time.perf_counter() - t_start)
@@ -199,7 +200,8 @@ def _run_route(job: RouteJob, agent_cls: type, progress: Callable[[float], None]
             env = DrivingEnv(town=job.route.town, scenario=job.scenario,
                              route=RouteSpec(job.route.dense, list(job.route.events), job.route.id),
                              sensors=setup.sensors, observation="sensors", density=job.density,
-                             lighting=job.lighting, episode=rules.episode_thresholds())
+                             lighting=route_lighting(job.route.definition.weather, job.lighting),
+                             episode=rules.episode_thresholds())
             obs, info = env.reset(seed=job.env_seed)
         except Exception as exc:  # noqa: BLE001 - the simulator failed
             rec = _record(job, rules, Failure.SIMULATION_CRASHED.status, 0.0, [], length, 0.0,

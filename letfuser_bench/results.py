@@ -655,6 +655,10 @@ class ResultsFile:
             value = record["meta"].get(key) if isinstance(record["meta"], dict) else None
             if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
                 raise ResultsFileError(f"{where}: meta.{key} must be a finite number, got {value!r}")
+        if "lane_length" in record["meta"]:  # the route's length along the lanes, beside the leaderboard's
+            value = record["meta"]["lane_length"]
+            if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+                raise ResultsFileError(f"{where}: meta.lane_length must be a finite number, got {value!r}")
 
     def verify(self) -> None:
         """Refuse a file that was edited by hand (:class:`ResultsTamperedError`).

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import heapq
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -31,12 +31,14 @@ from letfuser_bench.envs.world.town import Town
 
 __all__ = ["RoadOption", "command_index", "N_COMMANDS",
            "VOID", "LEFT", "RIGHT", "STRAIGHT", "LANEFOLLOW", "CHANGELANELEFT", "CHANGELANERIGHT",
-           "DenseRoute", "RoutingError", "plan_route", "random_route", "downsample_indices"]
+           "DenseRoute", "RoutingError", "plan_route", "random_route", "downsample_indices",
+           "keypoint_route_length", "MIN_KEYPOINT_SEPARATION"]
 
 
 LANE_CHANGE_COST = 25.0  #: extra cost of a lane change in the shortest-path search [m]
 LANE_CHANGE_LENGTH = 20.0  #: distance over which the dense route moves to the next lane [m]
 SNAP_DISTANCE = 5.0  #: keypoints farther than this from every lane are rejected [m]
+MIN_KEYPOINT_SEPARATION = 0.1  #: consecutive keypoints closer than this along their lane coincide [m]
 
 
 class RoutingError(ValueError):
@@ -52,6 +54,7 @@ class DenseRoute:
         options: (N,) RoadOption values; lanes: (N,) lane ids; s: (N,) arc length on that lane [m].
         cum: (N,) distance along the route from the start [m].
         junction: (N,) id of the intersection the point is in, -1 outside.
+        keypoints: (K, 2) the keypoints the route was planned from [m] (None for a random route).
     """
 
     points: np.ndarray
@@ -61,22 +64,57 @@ class DenseRoute:
     s: np.ndarray
     cum: np.ndarray
     junction: np.ndarray
+    keypoints: np.ndarray | None = None
 
     @property
     def length(self) -> float:
-        """Route length [m]."""
+        """Route length along the lanes [m] (RC, the route timeout and the criteria use it)."""
         return float(self.cum[-1])
+
+    @property
+    def keypoint_length(self) -> float:
+        """The leaderboard's ``route_length`` [m]: straight lines between the keypoints
+        (:func:`keypoint_route_length`); the lane length for a route planned from none."""
+        return self.length if self.keypoints is None else keypoint_route_length(self.keypoints)
 
     def __len__(self) -> int:
         return int(self.points.shape[0])
 
 
-def _snap(town: Town, xy: np.ndarray, heading: float | None) -> tuple[int, float]:
+def keypoint_route_length(keypoints: np.ndarray) -> float:
+    """Sum of the straight lines between consecutive keypoints (K, 2) or (K, 3) [m], as leaderboard
+    1.0's ``statistics_manager.compute_route_length`` measures a route for its records."""
+    k = np.asarray(keypoints, np.float64)
+    if k.ndim != 2 or k.shape[0] < 2:
+        return 0.0
+    return float(np.linalg.norm(np.diff(k, axis=0), axis=1).sum())
+
+
+def _snap(town: Town, xy: np.ndarray, heading: float | None) -> tuple[int, float, float]:
+    """(lane, s [m], distance [m]) of the lane a keypoint snaps to; lane -1 when no lane is near."""
     lane, s, _, dist = town.lanes.project(np.asarray(xy, np.float64), heading)
-    if lane < 0 or dist > SNAP_DISTANCE:
-        raise RoutingError(f"keypoint ({xy[0]:.1f}, {xy[1]:.1f}) is {dist:.1f} m from the nearest lane "
-                           f"(more than {SNAP_DISTANCE:.0f} m): move it onto a road")
-    return lane, s
+    return lane, s, dist
+
+
+def _check_snapped(town: Town, keypoints: np.ndarray, snapped: list[tuple[int, float, float]]) -> None:
+    """RoutingError for keypoints off every lane: naming the town mismatch when most are (a route
+    file made for another map, e.g. CARLA's own towns), else naming the keypoint to move."""
+    off = [k for k, (lane, _, dist) in enumerate(snapped) if lane < 0 or dist > SNAP_DISTANCE]
+    if not off:
+        return
+    if 2 * len(off) > len(snapped):
+        x0, y0, x1, y1 = town.bounds
+        raise RoutingError(
+            f"{len(off)} of the {len(snapped)} keypoints lie on no lane of {town.name} (its roads span x "
+            f"{x0:.0f}..{x1:.0f} m, y {y0:.0f}..{y1:.0f} m): the route was made for another map (CARLA's own "
+            f"towns do not share this benchmark's coordinates); use a route file made for this benchmark's "
+            f"{town.name} (the shipped sets, or python -m letfuser_bench.route_generation)")
+    k = off[0]
+    xy, dist = keypoints[k], snapped[k][2]
+    far = f"{dist:.1f} m" if math.isfinite(dist) else f"more than {SNAP_DISTANCE:.0f} m"
+    limit = f" (more than {SNAP_DISTANCE:.0f} m)" if math.isfinite(dist) else ""
+    raise RoutingError(f"keypoint {k} ({xy[0]:.1f}, {xy[1]:.1f}) is {far} from the nearest lane of {town.name}"
+                       f"{limit}: move it onto a road")
 
 
 def _shortest(town: Town, start: tuple[int, float], goal: tuple[int, float]) -> list[tuple[int, str]]:
@@ -134,11 +172,14 @@ def plan_route(town: Town, keypoints: np.ndarray, spacing: float = 1.0,
     """Join keypoints (K, 2) [m] along lanes and sample every ``spacing`` metres.
 
     Raises:
-        RoutingError: a keypoint off every lane, or two keypoints not connected.
+        RoutingError: a keypoint off every lane (most of them: the town does not match), two
+            consecutive keypoints at the same place, or two keypoints not connected.
     """
     keypoints = np.asarray(keypoints, np.float64).reshape(-1, 2)
     if keypoints.shape[0] < 2:
         raise RoutingError("a route needs at least 2 keypoints")
+    if not np.isfinite(keypoints).all():
+        raise RoutingError("keypoint coordinates must be finite numbers")
     L = town.lanes
     headings = []
     for k in range(keypoints.shape[0]):
@@ -147,7 +188,16 @@ def plan_route(town: Town, keypoints: np.ndarray, spacing: float = 1.0,
             continue
         d = keypoints[min(k + 1, len(keypoints) - 1)] - keypoints[max(k - 1, 0)] if len(keypoints) > 1 else None
         headings.append(math.atan2(d[1], d[0]) if d is not None and np.linalg.norm(d) > 1e-6 else None)
-    snapped = [_snap(town, keypoints[k], headings[k]) for k in range(len(keypoints))]
+    snapped3 = [_snap(town, keypoints[k], headings[k]) for k in range(len(keypoints))]
+    _check_snapped(town, keypoints, snapped3)
+    snapped = [(lane, s) for lane, s, _ in snapped3]
+    for k in range(len(snapped) - 1):
+        (la, sa), (lb, sb) = snapped[k], snapped[k + 1]
+        if la == lb and abs(sb - sa) < MIN_KEYPOINT_SEPARATION:
+            raise RoutingError(
+                f"keypoints {k} ({keypoints[k, 0]:.3f}, {keypoints[k, 1]:.3f}) and {k + 1} "
+                f"({keypoints[k + 1, 0]:.3f}, {keypoints[k + 1, 1]:.3f}) lie at the same place of their lane "
+                f"(less than {MIN_KEYPOINT_SEPARATION:g} m apart along it): remove one of them")
     # pieces: (lane, s_from, s_to, entered_by)
     pieces: list[tuple[int, float, float, str]] = []
     for k in range(len(snapped) - 1):
@@ -167,7 +217,7 @@ def plan_route(town: Town, keypoints: np.ndarray, spacing: float = 1.0,
         if pieces[-1][0] != lb:
             pieces.append((lb, 0.0, sb, "next"))
     pieces = _place_lane_changes(town, pieces)
-    return _sample(town, pieces, spacing)
+    return replace(_sample(town, pieces, spacing), keypoints=keypoints.copy())
 
 
 def _place_lane_changes(town: Town, pieces: list[tuple[int, float, float, str]]) -> list[tuple[int, float, float, str]]:
@@ -192,6 +242,9 @@ def _place_lane_changes(town: Town, pieces: list[tuple[int, float, float, str]])
 
 def _sample(town: Town, pieces: list[tuple[int, float, float, str]], spacing: float) -> DenseRoute:
     L = town.lanes
+    if not any(s1 > s0 + 1e-9 for _, s0, s1, _ in pieces):
+        raise RoutingError("the keypoints give a route of zero length: move the last keypoint further along "
+                           "the road")
     lanes, ss, opts = [], [], []
     pending = 0.0  # distance carried over between pieces so spacing stays uniform
     for lane, s0, s1, how in pieces:

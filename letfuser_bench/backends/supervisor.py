@@ -73,8 +73,8 @@ def fault_outcome(job: RouteJob, failure: Failure, detail: str, rc: float = 0.0,
     A simulator fault stops the run (``stop_run``)."""
     rules = get_ruleset(job.ruleset)
     rec = build_route_record(index=job.index, route_id=job.route.id, status=failure.status, route_completion=rc,
-                             events=[], route_length_m=job.route.dense.length, duration_game_s=sim_s,
-                             duration_system_s=wall_s, ruleset=rules)
+                             events=[], route_length_m=job.route.dense.keypoint_length, duration_game_s=sim_s,
+                             duration_system_s=wall_s, ruleset=rules, lane_length_m=job.route.dense.length)
     simulator = failure == Failure.SIMULATION_CRASHED
     rec["meta"]["error" if simulator else "agent_error"] = detail
     return RouteOutcome(rec, stop_run=simulator, error=detail, wall_time=wall_s, sim_time=sim_s)

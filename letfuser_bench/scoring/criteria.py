@@ -5,6 +5,14 @@ the step and the collisions the step produced; it records infraction events
 (with leaderboard messages naming the other actor and the position), tracks
 route completion, and says when a criterion ends the route (deviation,
 blocked, timeout) or the route is completed. Thresholds come from the rule set.
+
+Each criterion follows the class of scenario_runner's ``atomic_criteria.py``
+(branch ``leaderboard-1.0``) that leaderboard 1.0 runs: ``CollisionTest``,
+``RunningRedLightTest``, ``RunningStopTest``, ``OutsideRouteLanesTest``,
+``InRouteTest``, ``RouteCompletionTest``, ``ActorSpeedAboveThresholdTest``.
+Where the lane graph stands in for CARLA's map (a lane id for a road/lane id
+pair, the stop line at a lane's end for a light's or sign's waypoints), the
+method says so; ``docs/rules.md`` lists every rule and its departures.
 """
 from __future__ import annotations
 
@@ -37,13 +45,22 @@ __all__ = ["RouteMonitor", "StopLine"]
 
 @dataclass(frozen=True)
 class StopLine:
-    """A stop line across one approach lane: endpoints [m], the lane, its junction and kind."""
+    """A stop line across one approach lane at its end: the lane, its junction, the arm
+    (approach) index in that junction, the kind (signal or stop), the lane's direction at the
+    line (unit vector), the line's middle and the lane width [m]."""
 
     lane: int
     junction: int
+    arm: int
     kind: str
-    a: np.ndarray
-    b: np.ndarray
+    forward: np.ndarray
+    mid: np.ndarray
+    width: float
+
+    def ends(self, half_width_fraction: float) -> tuple[np.ndarray, np.ndarray]:
+        """The line's end points [m], ``half_width_fraction`` × lane width either side of the middle."""
+        n = np.array([-self.forward[1], self.forward[0]]) * half_width_fraction * self.width
+        return self.mid - n, self.mid + n
 
 
 def _stop_lines(world: World) -> list[StopLine]:
@@ -52,22 +69,37 @@ def _stop_lines(world: World) -> list[StopLine]:
     for j in world.town.graph.junctions:
         if j.kind not in (SIGNAL, STOP):
             continue
-        for arm in j.arms:
+        for k, arm in enumerate(j.arms):
             for lane in arm.in_lanes:
                 end = L.polyline(lane)[-1]
                 h = L.heading(np.array([lane]), np.array([L.length[lane]]))[0]
-                n = np.array([-math.sin(h), math.cos(h)]) * 0.5 * L.width[lane]
-                out.append(StopLine(lane, j.id, j.kind, end - n, end + n))
+                fwd = np.array([math.cos(h), math.sin(h)])
+                out.append(StopLine(int(lane), j.id, k, j.kind, fwd, np.asarray(end, np.float64),
+                                    float(L.width[lane])))
     return out
 
 
-def _segments_cross(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray) -> bool:
+def _segments_intersect(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray) -> bool:
+    """Whether segments p0-p1 and q0-q1 share a point, touching included (as shapely's
+    ``intersection`` is non-empty for touching lines)."""
     def orient(a, b, c) -> float:
         return float((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
 
+    def on_segment(a, b, c) -> bool:  # c collinear with a-b: within its bounding box?
+        return (min(a[0], b[0]) - 1e-12 <= c[0] <= max(a[0], b[0]) + 1e-12
+                and min(a[1], b[1]) - 1e-12 <= c[1] <= max(a[1], b[1]) + 1e-12)
+
     d1, d2 = orient(q0, q1, p0), orient(q0, q1, p1)
     d3, d4 = orient(p0, p1, q0), orient(p0, p1, q1)
-    return (d1 * d2 < 0) and (d3 * d4 < 0)
+    if ((d1 > 0 and d2 < 0) or (d1 < 0 and d2 > 0)) and ((d3 > 0 and d4 < 0) or (d3 < 0 and d4 > 0)):
+        return True
+    return ((d1 == 0 and on_segment(q0, q1, p0)) or (d2 == 0 and on_segment(q0, q1, p1))
+            or (d3 == 0 and on_segment(p0, p1, q0)) or (d4 == 0 and on_segment(p0, p1, q1)))
+
+
+def _angle_deg(a: float, b: float) -> float:
+    """Absolute difference of two headings [rad] in degrees, 0..180."""
+    return abs(math.degrees((a - b + math.pi) % (2 * math.pi) - math.pi))
 
 
 def _xyz(p) -> tuple[float, float, float]:
@@ -75,10 +107,12 @@ def _xyz(p) -> tuple[float, float, float]:
 
 
 @dataclass
-class _StopArea:
+class _StopTarget:
+    """The stop sign ``RunningStopTest`` is dealing with: has the ego stopped, has it been in the box."""
+
     line: StopLine
-    inside: bool = False
-    min_speed: float = math.inf
+    stopped: bool = False
+    entered: bool = False
 
 
 @dataclass
@@ -99,22 +133,37 @@ class RouteMonitor:
     completed: bool = False
     index: int = 0  # next dense point not yet passed
     driven: float = 0.0  # distance driven [m]
-    outside: float = 0.0  # of which outside route lanes [m]
+    progress: float = 0.0  # route progress counted by the outside-lanes test [m]
+    outside: float = 0.0  # of which made outside the route lanes [m]
 
     def __post_init__(self) -> None:
         self.timeout_s = float(self.ruleset.route_timeout_s(self.route.length))
         self._lines = _stop_lines(self.world)
-        self._line_ends = np.array([0.5 * (l.a + l.b) for l in self._lines]) if self._lines else np.zeros((0, 2))
-        self._stop_areas: dict[int, _StopArea] = {}
-        self._last_rear = self.world.ego.rear_axle()
+        self._line_mids = np.array([line.mid for line in self._lines]) if self._lines else np.zeros((0, 2))
+        # traffic lights: one per signalised approach (junction, arm), centred on its stop lines
+        self._lights: dict[tuple[int, int], tuple[np.ndarray, list[StopLine]]] = {}
+        for line in self._lines:
+            if line.kind == SIGNAL:
+                self._lights.setdefault((line.junction, line.arm), (np.zeros(2), []))[1].append(line)
+        for key, (_, lines) in list(self._lights.items()):
+            self._lights[key] = (np.mean([line.mid for line in lines], axis=0), lines)
+        self._last_red_light: tuple[int, int] | None = None
+        self._stop_target: _StopTarget | None = None
         self._last_pos = self.world.ego.state.position
-        self._last_collision: tuple[int, int, float, np.ndarray] | None = None  # (cls, id, time, pos)
-        self._recent_red: dict[int, float] = {}
+        # CollisionTest: registered spots (ego positions at counted hits), last other actor and when
+        self._collision_spots: list[np.ndarray] = []
+        self._last_collision_id: tuple[int, int] | None = None
+        self._last_collision_time = -math.inf
         self._still_since: float | None = None
         self._far_progress = 0.0
         self._last_progress = 0.0
-        self._was_in_junction = False
-        self._junction_exit_time = -math.inf
+        # OutsideRouteLanesTest: its own index of passed route points, and the wrong-lane state
+        self._lanes_index = 0
+        self._outside_active = False
+        self._wrong_lane_active = False
+        self._last_lane: int | None = None
+        start_lane, start_s, _, _ = self.world.town.lanes.project(self._last_pos)
+        self._pre_lane, self._pre_s = start_lane, start_s
         fwd = np.gradient(self.route.points, axis=0)
         self._fwd = fwd / np.maximum(np.linalg.norm(fwd, axis=1, keepdims=True), 1e-9)
 
@@ -139,10 +188,10 @@ class RouteMonitor:
         pos = ego.position
         step = float(np.linalg.norm(pos - self._last_pos))
         self.driven += step
-        self._collisions(collisions, time)
+        self._collisions(collisions, time, pos)
         self._red_lights(time)
-        self._stop_signs(ego.speed)
-        self._outside_lanes(pos, ego.yaw, step, time)
+        self._stop_signs(ego.speed, time)
+        self._outside_lanes(pos, ego.yaw)
         self._completion(pos)
         if not self.completed:
             self._deviation(pos)
@@ -151,29 +200,36 @@ class RouteMonitor:
                 self.events.append(InfractionEvent(InfractionType.ROUTE_TIMEOUT, ROUTE_TIMEOUT_MESSAGE, time_s=time))
                 self.failure = Failure.TIMED_OUT
         self._last_pos = pos
-        self._last_rear = w.ego.rear_axle()
 
     def finish(self) -> list[InfractionEvent]:
-        """Events of the route, with the outside-lanes share added at the end (if any)."""
+        """Events of the route, with the outside-lanes share added at the end (if any): the route
+        progress made outside [m] and its share [%] of the route progress made, as
+        ``OutsideRouteLanesTest.terminate`` reports them."""
         events = list(self.events)
-        if self.outside > 0 and self.driven > 0:
-            pct = min(100.0, 100.0 * self.outside / self.driven)
+        if self.outside > 0 and self.progress > 0:
+            pct = min(100.0, 100.0 * self.outside / self.progress)
             events.append(InfractionEvent(InfractionType.OUTSIDE_ROUTE_LANES, outside_lanes_message(self.outside, pct),
                                           percentage=pct))
         return events
 
     # ---------------------------------------------------------------- criteria
-    def _collisions(self, collisions: list[Collision], time: float) -> None:
+    def _collisions(self, collisions: list[Collision], time: float, pos: np.ndarray) -> None:
+        """``CollisionTest``: the tick's hits (its sensor callbacks), then its ``update``.
+
+        A hit is dropped when its other actor is the last one counted (remembered for
+        ``collision_dedup_time_s`` after the last counted hit; static objects are never
+        remembered) or when the ego stands within ``collision_dedup_distance_m`` of a registered
+        spot. A counted hit registers the ego's position; a spot is forgotten once the ego is
+        more than ``collision_forget_distance_m`` from it. Distances are in the ground plane [m].
+        """
         r = self.ruleset
         for c in collisions:
-            p = np.array(c.position)
-            last = self._last_collision
-            if last is not None:
-                same_actor = last[0] == c.cls and last[1] == c.other_id and time - last[2] < r.collision_dedup_time_s
-                near = float(np.linalg.norm(p - last[3])) < r.collision_dedup_distance_m
-                if same_actor or near:
-                    continue
-            self._last_collision = (int(c.cls), c.other_id, time, p)
+            p = np.array(c.position, np.float64)  # the ego's position at the hit
+            key = (int(c.cls), int(c.other_id))
+            if self._last_collision_id == key:
+                continue
+            if any(float(np.linalg.norm(p - spot)) <= r.collision_dedup_distance_m for spot in self._collision_spots):
+                continue
             kind = {CollisionClass.PEDESTRIAN: InfractionType.COLLISION_PEDESTRIAN,
                     CollisionClass.VEHICLE: InfractionType.COLLISION_VEHICLE,
                     CollisionClass.LAYOUT: InfractionType.COLLISION_LAYOUT}[c.cls]
@@ -181,82 +237,177 @@ class RouteMonitor:
                       CollisionClass.LAYOUT: "static"}[c.cls]
             self.events.append(InfractionEvent(kind, collision_message(f"{prefix}.{c.other_kind}", c.other_id, _xyz(p)),
                                                time_s=time, location=_xyz(p)))
+            self._last_collision_time = time
+            self._collision_spots.append(p)
+            if c.cls != CollisionClass.LAYOUT:  # CARLA's static objects share id 0: never remembered
+                self._last_collision_id = key
+        self._collision_spots = [spot for spot in self._collision_spots
+                                 if float(np.linalg.norm(pos - spot)) <= r.collision_forget_distance_m]
+        if self._last_collision_id is not None and time - self._last_collision_time > r.collision_dedup_time_s:
+            self._last_collision_id = None
 
     def _red_lights(self, time: float) -> None:
-        if not self._lines:
+        """``RunningRedLightTest``: a red light within ``red_light_distance_m`` of the ego, and the
+        ego's tail segment (from ``red_light_tail_near_fraction`` of its half length behind its
+        centre to ``red_light_tail_far_extra_m`` behind its rear) over the stop line of a lane of
+        that light, with the tail's far end on that lane and the ego heading along it. The light
+        just counted is not counted again until another light is."""
+        if not self._lights:
             return
-        rear = self.world.ego.rear_axle()
-        near = np.flatnonzero(np.linalg.norm(self._line_ends - rear, axis=1) < self.ruleset.red_light_distance_m)
-        lights = self.world.traffic.lights
-        for k in near:
-            line = self._lines[k]
-            if line.kind != SIGNAL:
+        r = self.ruleset
+        ego = self.world.ego
+        pos, fwd = ego.state.position, ego.state.forward
+        half = 0.5 * float(ego.params.length)
+        tail_near = pos - r.red_light_tail_near_fraction * half * fwd
+        tail_far = pos - (half + r.red_light_tail_far_extra_m) * fwd
+        state = self.world.traffic.lights.lane_state
+        tail_lane: int | None = None
+        for key, (centre, lines) in self._lights.items():
+            if key == self._last_red_light or float(np.linalg.norm(centre - pos)) > r.red_light_distance_m:
                 continue
-            if not _segments_cross(self._last_rear, rear, line.a, line.b):
-                continue
-            # crossing in the driving direction only
-            lane_dir = self.world.town.lanes.heading(np.array([line.lane]),
-                                                     np.array([self.world.town.lanes.length[line.lane]]))[0]
-            if float(np.dot(rear - self._last_rear, [math.cos(lane_dir), math.sin(lane_dir)])) <= 0:
-                continue
-            if lights.lane_state[line.lane] == LightState.RED:
-                if time - self._recent_red.get(line.lane, -math.inf) < 5.0:
+            for line in lines:
+                if state[line.lane] != LightState.RED:
                     continue
-                self._recent_red[line.lane] = time
-                mid = 0.5 * (line.a + line.b)
-                self.events.append(InfractionEvent(InfractionType.RED_LIGHT,
-                                                   red_light_message(f"{line.junction}.{line.lane}", _xyz(mid)),
-                                                   time_s=time, location=_xyz(mid)))
+                if tail_lane is None:
+                    tail_lane = self.world.town.lanes.project(tail_far)[0]
+                if tail_lane != line.lane or float(fwd @ line.forward) <= 0:
+                    continue
+                a, b = line.ends(r.red_light_line_half_width_fraction)
+                if _segments_intersect(tail_near, tail_far, a, b):
+                    self.events.append(InfractionEvent(InfractionType.RED_LIGHT,
+                                                       red_light_message(f"{line.junction}.{line.lane}",
+                                                                         _xyz(line.mid)),
+                                                       time_s=time, location=_xyz(line.mid)))
+                    self._last_red_light = key
+                    break
 
-    def _stop_signs(self, speed: float) -> None:
-        """Trigger area: the last 5 m of a stop-sign approach lane, full lane width."""
-        w = self.world
-        L = w.town.lanes
-        pos = w.ego.state.position
-        for k in np.flatnonzero(np.linalg.norm(self._line_ends - pos, axis=1) < 12.0):
-            line = self._lines[k]
-            if line.kind != STOP:
-                continue
-            area = self._stop_areas.setdefault(k, _StopArea(line))
-            mid = 0.5 * (line.a + line.b)
-            h = L.heading(np.array([line.lane]), np.array([L.length[line.lane]]))[0]
-            fwd = np.array([math.cos(h), math.sin(h)])
-            rel = pos - mid
-            along, across = float(rel @ fwd), float(rel @ np.array([-fwd[1], fwd[0]]))
-            heading = w.ego.state.forward
-            aligned = float(heading @ fwd) > math.cos(math.radians(45.0))  # travelling along this approach
-            inside = aligned and -5.0 <= along <= 0.5 and abs(across) <= 0.5 * L.width[line.lane]
-            if inside:
-                area.inside = True
-                area.min_speed = min(area.min_speed, speed)
-            elif area.inside:
-                area.inside = False
-                if along > 0.5 and area.min_speed >= self.ruleset.stop_speed_mps:
-                    self.events.append(InfractionEvent(InfractionType.STOP_SIGN,
-                                                       stop_sign_message(f"{line.junction}.{line.lane}", _xyz(mid)),
-                                                       location=_xyz(mid)))
-                area.min_speed = math.inf
-
-    def _outside_lanes(self, pos: np.ndarray, yaw: float, step: float, time: float) -> None:
+    def _in_stop_box(self, line: StopLine, lane: int, s: float, lateral: float) -> bool:
+        """Whether lane point (lane, s [m], distance ``lateral`` [m] from the centre line) lies in
+        the stop's trigger box: the last ``stop_box_lane_width_fraction`` × width metres of the
+        approach lane, as wide."""
+        side = self.ruleset.stop_box_lane_width_fraction * line.width
         L = self.world.town.lanes
-        lane, s, lat, dist = L.project(pos)  # nearest lane by distance alone
-        in_junction = (lane >= 0 and L.junction[lane] >= 0
-                       and self.world.town.graph.junctions[L.junction[lane]].is_intersection)
-        if in_junction:
-            self._was_in_junction = True
-            return
-        if self._was_in_junction:
-            self._was_in_junction = False
-            self._junction_exit_time = time
-        out = lane < 0 or dist > 0.5 * L.width[lane] + self.ruleset.outside_lane_margin_m
-        if not out:
+        return lane == line.lane and L.length[lane] - side <= s <= L.length[lane] and abs(lateral) <= 0.5 * side
+
+    def _affected_by_stop(self, line: StopLine, lane: int, s: float, lateral: float) -> bool:
+        """``RunningStopTest.is_actor_affected_by_stop``: the ego's position, or one of the
+        ``stop_lookahead_points`` lane points ahead of it (``stop_waypoint_step_m`` apart, following
+        each lane's first successor), lies in the stop's box; never beyond ``stop_proximity_m``."""
+        r = self.ruleset
+        if float(np.linalg.norm(line.mid - self.world.ego.state.position)) > r.stop_proximity_m:
+            return False
+        L = self.world.town.lanes
+        if lane < 0:
+            return False
+        if self._in_stop_box(line, lane, s, lateral):
+            return True
+        for _ in range(r.stop_lookahead_points):
+            s += r.stop_waypoint_step_m
+            while s > L.length[lane]:
+                if not L.successors[lane]:
+                    return False
+                s -= L.length[lane]
+                lane = int(L.successors[lane][0])
+            if self._in_stop_box(line, lane, s, 0.0):
+                return True
+        return False
+
+    def _stop_signs(self, speed: float, time: float) -> None:
+        """``RunningStopTest``: a stop sign affecting the ego becomes its target (only looked for
+        while the ego heads along its nearest lane); a speed below ``stop_speed_mps`` while the
+        target holds counts as the stop; when the sign no longer affects the ego, having been in
+        its box without that stop is an infraction."""
+        w = self.world
+        pos = w.ego.state.position
+        L = w.town.lanes
+        lane, s, _, off = L.project(pos)  # off: distance from the lane's centre line [m]
+        target = self._stop_target
+        if target is None:
+            if lane < 0 or not len(self._lines):
+                return
             h = L.heading(np.array([lane]), np.array([s]))[0]
-            diff = abs(math.degrees((yaw - h + math.pi) % (2 * math.pi) - math.pi))
-            limit = self.ruleset.wrong_way_heading_after_junction_deg if time - self._junction_exit_time < 2.0 \
-                else self.ruleset.wrong_way_heading_deg
-            out = diff > limit
-        if out:
-            self.outside += step
+            if float(w.ego.state.forward @ np.array([math.cos(h), math.sin(h)])) <= 0:
+                return  # ignored while going against the lane
+            near = np.flatnonzero(np.linalg.norm(self._line_mids - pos, axis=1) <= self.ruleset.stop_proximity_m)
+            for k in near:
+                line = self._lines[int(k)]
+                if line.kind != STOP:
+                    continue
+                if self._affected_by_stop(line, *self._on_lane(line, lane, s, off)):
+                    self._stop_target = _StopTarget(line)
+                    break
+            return
+        line = target.line
+        if not target.stopped and speed < self.ruleset.stop_speed_mps:
+            target.stopped = True
+        on = self._on_lane(line, lane, s, off)
+        if not target.entered and self._in_stop_box(line, *on):
+            target.entered = True
+        if not self._affected_by_stop(line, *on):
+            if not target.stopped and target.entered:
+                self.events.append(InfractionEvent(InfractionType.STOP_SIGN,
+                                                   stop_sign_message(f"{line.junction}.{line.lane}", _xyz(line.mid)),
+                                                   time_s=time, location=_xyz(line.mid)))
+            self._stop_target = None
+
+    def _on_lane(self, line: StopLine, lane: int, s: float, off: float) -> tuple[int, float, float]:
+        """The ego's (lane, s [m], distance from the lane's centre line [m]): on the stop's approach
+        lane when it lies within half the box's side of that lane (the box test is geometric in
+        CARLA), else on its nearest lane. The distance covers a point past the lane's end too."""
+        L = self.world.town.lanes
+        if lane == line.lane:
+            return lane, s, off
+        a_lane, a_s, _, a_off = L.project(self.world.ego.state.position, lanes=np.array([line.lane]))
+        if a_lane == line.lane and a_off <= 0.5 * self.ruleset.stop_box_lane_width_fraction * line.width:
+            return a_lane, a_s, a_off
+        return lane, s, off
+
+    def _outside_lanes(self, pos: np.ndarray, yaw: float) -> None:
+        """``OutsideRouteLanesTest``: out of lane when farther than half the lane width plus
+        ``outside_lane_margin_m`` from the nearest lane's centre (junction lanes included), or in a
+        wrong lane; the route progress (length between the route points passed, window of
+        ``outside_lanes_window_points``) made while so is what counts."""
+        L = self.world.town.lanes
+        lane, s, _, dist = L.project(pos)  # nearest lane by distance alone, as CARLA's get_waypoint
+        self._outside_active = lane < 0 or dist > 0.5 * L.width[lane] + self.ruleset.outside_lane_margin_m
+        if lane >= 0:
+            self._wrong_lane(lane, s, yaw)
+        out = self._outside_active or self._wrong_lane_active
+        r = self.route
+        n = len(r)
+        stop = min(self._lanes_index + self.ruleset.outside_lanes_window_points + 1, n)
+        for i in range(self._lanes_index + 1, stop):
+            if float(np.dot(pos - r.points[i], self._fwd[i])) > 0:
+                gained = float(np.linalg.norm(r.points[i] - r.points[self._lanes_index]))
+                self._lanes_index = i
+                self.progress += gained
+                if out:
+                    self.outside += gained
+
+    def _wrong_lane(self, lane: int, s: float, yaw: float) -> None:
+        """``OutsideRouteLanesTest._is_at_wrong_lane`` on the lane graph (a lane id stands for
+        CARLA's road and lane ids): skipped in a junction; on a change of nearest lane, right after
+        a junction the ego's heading is compared with the new lane's
+        (``wrong_way_heading_after_junction_deg``), elsewhere a change of lane direction of at least
+        ``wrong_way_heading_deg`` flips the state and a smaller one clears it."""
+        L = self.world.town.lanes
+        r = self.ruleset
+        in_junction = bool(L.junction[lane] >= 0)
+        if in_junction:
+            self._wrong_lane_active = False
+        elif lane != self._last_lane:
+            h = float(L.heading(np.array([lane]), np.array([s]))[0])
+            pre = self._pre_lane
+            if pre >= 0 and L.junction[pre] >= 0:
+                self._wrong_lane_active = _angle_deg(yaw, h) > r.wrong_way_heading_after_junction_deg
+            else:
+                h_pre = float(L.heading(np.array([pre]), np.array([self._pre_s]))[0]) if pre >= 0 else h
+                if _angle_deg(h_pre, h) >= r.wrong_way_heading_deg:
+                    self._wrong_lane_active = not self._wrong_lane_active
+                else:
+                    self._wrong_lane_active = False
+        self._last_lane = lane
+        self._pre_lane, self._pre_s = lane, s
 
     def _completion(self, pos: np.ndarray) -> None:
         r = self.route

@@ -57,8 +57,8 @@ class RuleSet:
     penalty_stop_sign: float
     """``stop_infraction``: factor per stop sign run (lb1: 0.80)."""
     outside_lanes_penalised: bool
-    """``outside_route_lanes``: if True the factor is ``1 - p/100``, p = % of
-    the driven route distance spent outside the route lanes."""
+    """``outside_route_lanes``: if True the factor is ``1 - p/100``, p = % of the route progress
+    made (route length between the route points passed) that was made outside the route lanes."""
     penalty_scenario_timeout: float | None
     """lb2 ``scenario_timeouts`` factor (0.7); None (off) in lb1."""
     penalty_yield_emergency_vehicle: float | None
@@ -73,23 +73,57 @@ class RuleSet:
     collision_dedup_time_s: float
     """The same other actor hit again within this time [s] is not counted again."""
     collision_dedup_distance_m: float
-    """A hit within this distance [m] of the previous collision spot is not counted again."""
+    """A hit while the ego is within this distance [m] of a registered collision spot (the ego's
+    position at a counted hit) is not counted (``CollisionTest.MIN_AREA_OF_COLLISION``, lb1: 3)."""
+    collision_forget_distance_m: float
+    """A registered collision spot is forgotten once the ego is farther than this [m] from it
+    (``CollisionTest.MAX_AREA_OF_COLLISION``, lb1: 5)."""
     collision_min_ego_speed_mps: float
     """Collisions while the ego is slower than this [m/s] are ignored (lb2: 0.1; lb1: 0 = never)."""
 
     # --- red light / stop sign ----------------------------------------------
     red_light_distance_m: float
-    """The ego must be within this distance [m] of the governing light."""
+    """The ego must be within this distance [m] of the governing light (the middle of its
+    approach's stop lines; ``RunningRedLightTest.DISTANCE_LIGHT``, lb1: 15)."""
+    red_light_tail_near_fraction: float
+    """The ego's tail segment starts this fraction of the half length behind its centre (lb1: 0.8)."""
+    red_light_tail_far_extra_m: float
+    """... and ends this far [m] behind the rear of the ego (lb1: 1; the tail segment is
+    ``-0.8 * extent.x .. -extent.x - 1`` in ``RunningRedLightTest.update``)."""
+    red_light_line_half_width_fraction: float
+    """Half-length of a red light's stop line as a fraction of the lane width (lb1: 0.4)."""
     stop_speed_mps: float
-    """A stop counts as made when the ego drops below this speed [m/s] in the trigger area."""
+    """A stop counts as made when the ego drops below this speed [m/s] while a stop sign
+    affects it (``RunningStopTest.SPEED_THRESHOLD``, lb1: 0.1)."""
+    stop_proximity_m: float
+    """Stop signs farther than this [m] from the ego are not considered
+    (``RunningStopTest.PROXIMITY_THRESHOLD``, lb1: 50)."""
+    stop_waypoint_step_m: float
+    """Spacing [m] of the lane points ahead of the ego tested against a stop's box
+    (``RunningStopTest.WAYPOINT_STEP``, lb1: 1)."""
+    stop_lookahead_points: int
+    """How many lane points ahead of the ego are tested (``is_actor_affected_by_stop``'s
+    ``multi_step``, lb1: 20), so a stop counts up to about 20 m before the box."""
+    stop_box_lane_width_fraction: float
+    """Side of a stop sign's trigger box as a fraction of the lane width; the box ends at the
+    stop line and reaches this times the lane width up the approach lane (lb1: 0.9, the cube
+    of CARLA 0.9.10's ``UStopSignComponent::InitializeSign``, half-size ``0.9 * width / 2``:
+    3.15 m for a 3.5 m lane)."""
 
     # --- outside route lanes ------------------------------------------------
     outside_lane_margin_m: float
-    """Outside when farther than ``lane_width/2 + margin`` [m] from the nearest driving-lane centre."""
+    """Outside when farther than ``lane_width/2 + margin`` [m] from the nearest driving-lane centre
+    (``OutsideRouteLanesTest.ALLOWED_OUT_DISTANCE``, lb1: 1.3), junction lanes included."""
     wrong_way_heading_deg: float
-    """Driving against the lane: heading off the lane direction by more than this [deg]."""
+    """Wrong lane, outside junctions: when the ego's nearest lane changes and the new lane's
+    direction differs from the previous one's by at least this [deg], the wrong-lane state flips
+    (``MAX_ALLOWED_WAYPOINT_ANGLE``, lb1: 150)."""
     wrong_way_heading_after_junction_deg: float
-    """The same limit [deg] just after leaving a junction."""
+    """Wrong lane on the first lane after a junction: the ego's heading differs from that lane's
+    by more than this [deg] (``MAX_ALLOWED_VEHICLE_ANGLE``, lb1: 120)."""
+    outside_lanes_window_points: int
+    """Dense route points tested per tick for being passed by the outside-lanes progress count
+    (``OutsideRouteLanesTest.WINDOWS_SIZE``, lb1: 3)."""
 
     # --- route deviation ----------------------------------------------------
     route_deviation_max_m: float
@@ -150,7 +184,7 @@ class RuleSet:
                 raise ValueError(f"rule set {self.name!r}: {name}={value!r} must lie in [0, 1]")
         for f in fields(self):
             value = getattr(self, f.name)
-            if f.name.endswith(("_m", "_s", "_mps", "_km", "_deg", "_points", "_metre")) and value < 0:
+            if f.name.endswith(("_m", "_s", "_mps", "_km", "_deg", "_points", "_metre", "_fraction")) and value < 0:
                 raise ValueError(f"rule set {self.name!r}: {f.name}={value!r} must not be negative")
         if not 0.0 <= self.route_deviation_max_fraction <= 1.0:
             raise ValueError(
@@ -190,8 +224,8 @@ class RuleSet:
         return table
 
     def outside_lanes_factor(self, percentage: float) -> float:
-        """Factor for driving outside the route lanes ``percentage`` % (0..100)
-        of the driven route distance: ``1 - p/100`` (1.0 if the rule is off)."""
+        """Factor for making ``percentage`` % (0..100) of the route progress outside the route
+        lanes: ``1 - p/100`` (1.0 if the rule is off)."""
         if not self.outside_lanes_penalised:
             return 1.0
         p = min(max(float(percentage), 0.0), 100.0)
@@ -220,12 +254,21 @@ LB1 = RuleSet(
     min_speed_penalty_weight=None,
     min_speed_checkpoints=0,
     collision_dedup_distance_m=3.0,
+    collision_forget_distance_m=5.0,
     collision_min_ego_speed_mps=0.0,
     red_light_distance_m=15.0,
+    red_light_tail_near_fraction=0.8,
+    red_light_tail_far_extra_m=1.0,
+    red_light_line_half_width_fraction=0.4,
     stop_speed_mps=0.1,
+    stop_proximity_m=50.0,
+    stop_waypoint_step_m=1.0,
+    stop_lookahead_points=20,
+    stop_box_lane_width_fraction=0.9,
     outside_lane_margin_m=1.3,
     wrong_way_heading_deg=150.0,
     wrong_way_heading_after_junction_deg=120.0,
+    outside_lanes_window_points=3,
     route_deviation_min_m=15.0,
     route_deviation_max_fraction=0.30,
     completion_window_points=2,

@@ -98,7 +98,7 @@ class InfractionEvent:
     """One infraction recorded by a criterion.
 
     ``percentage`` (0..100) is required for ``outside_route_lanes`` (the share
-    of the driven route distance spent outside the route lanes) and must be
+    of the route progress made outside the route lanes) and must be
     None for every other type. ``time_s`` [s] and ``location`` ([m], world
     frame) are optional context, not used by the scores.
     """
@@ -223,7 +223,8 @@ def stop_sign_message(stop_id: int | str, location: Sequence[float]) -> str:
 
 
 def outside_lanes_message(distance_m: float, percentage: float) -> str:
-    """``outside_route_lanes`` message: metres driven out of lane and the share of the driven route [%]."""
+    """``outside_route_lanes`` message: metres of route progress made out of lane and their share [%]
+    of the route progress made (the leaderboard's "completed route")."""
     return (
         f"Agent went outside its route lanes for about {round(float(distance_m), 3)} meters "
         f"({round(float(percentage), 2)}% of the completed route)"
@@ -327,14 +328,19 @@ def build_route_record(
     duration_game_s: float,
     duration_system_s: float,
     ruleset: RuleSet = LB1,
+    lane_length_m: float | None = None,
 ) -> dict[str, Any]:
     """One route's record, exactly in the leaderboard 1.0 layout::
 
         {"index": i, "route_id": "RouteScenario_<id>", "status": ...,
          "infractions": {<key>: [message, ...] for every key},
          "scores": {"score_composed": DS, "score_route": RC, "score_penalty": IP},
-         "meta": {"route_length": m, "duration_game": s, "duration_system": s}}
+         "meta": {"route_length": m, "duration_game": s, "duration_system": s[, "lane_length": m]}}
 
+    ``route_length_m`` is the leaderboard's ``route_length``: straight lines between the route
+    file's keypoints (``compute_route_length``; see
+    :func:`letfuser_bench.envs.world.routing.keypoint_route_length`); ``lane_length_m``, when
+    given, the length of the dense route along the lanes, kept as the extra ``meta.lane_length``.
     ``index`` is the record's position in the run (route × repetition),
     ``route_completion`` RC in 0..100, ``status`` one of :data:`ROUTE_STATUSES`
     (see :func:`route_status`). A ``"Completed"`` route gets RC = 100, as the
@@ -356,6 +362,7 @@ def build_route_record(
     length = _check_number("route_length_m", route_length_m, 0.0)
     game = _check_number("duration_game_s", duration_game_s, 0.0)
     system = _check_number("duration_system_s", duration_system_s, 0.0)
+    lane_length = None if lane_length_m is None else _check_number("lane_length_m", lane_length_m, 0.0)
 
     events = list(events)
     infractions: dict[str, list[str]] = {key: [] for key in INFRACTION_KEYS}
@@ -364,6 +371,9 @@ def build_route_record(
             raise TypeError(f"events must be InfractionEvent, got {type(event).__name__}")
         infractions[InfractionType(event.type).value].append(event.message)
     ip = infraction_penalty(events, ruleset)
+    meta: dict[str, float] = {"route_length": length, "duration_game": game, "duration_system": system}
+    if lane_length is not None:
+        meta["lane_length"] = lane_length
     return {
         "index": index,
         "route_id": route_id_for(route_id),
@@ -374,11 +384,7 @@ def build_route_record(
             "score_route": rc,
             "score_penalty": ip,
         },
-        "meta": {
-            "route_length": length,
-            "duration_game": game,
-            "duration_system": system,
-        },
+        "meta": meta,
     }
 
 
@@ -393,8 +399,10 @@ def km_driven(records: Iterable[Mapping[str, Any]], ruleset: RuleSet = LB1) -> f
     return max(total, ruleset.per_km_floor_km)
 
 
-def _sample_std(values: Sequence[float], mean: float) -> float:
-    return math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
+def _sample_std(values: Sequence[float], mean: float, total_routes: int) -> float:
+    """Leaderboard 1.0's deviation: squared differences of the routes that ran (``values``) from
+    the mean over every route asked for, divided by ``total_routes - 1``."""
+    return math.sqrt(sum((v - mean) ** 2 for v in values) / (total_routes - 1))
 
 
 def build_global_record(
@@ -405,9 +413,10 @@ def build_global_record(
     """The ``_checkpoint.global_record`` over the route records so far.
 
     ``total_routes`` is every route × repetition asked for; a route with no
-    record (never ran) counts as 0 in the DS/RC/IP means and in the standard
-    deviations. Standard deviations are sample (n − 1) deviations over the
-    ``total_routes`` values; with ``total_routes == 1`` each is the rule set's
+    record (never ran) counts as 0 in the DS/RC/IP means and is left out of the
+    standard deviations, as leaderboard 1.0's ``compute_global_statistics`` does:
+    the squared differences of the records from those means, over
+    ``total_routes - 1``; with ``total_routes == 1`` each is the rule set's
     ``std_dev_single_route`` (lb1: ``"NaN"``, as leaderboard 1.0 writes).
     ``infractions`` are counts per km: total count of each type ÷
     :func:`km_driven` (not leaderboard 1.0's sum of per-route rates).
@@ -435,7 +444,8 @@ def build_global_record(
     if total_routes == 1:
         std: dict[str, float | str] = {key: ruleset.std_dev_single_route for key in score_keys}
     else:
-        std = {key: _sample_std(columns[key], means[key]) for key in score_keys}
+        std = {key: _sample_std([float(r["scores"][key]) for r in ordered], means[key], total_routes)
+               for key in score_keys}
 
     km = km_driven(ordered, ruleset)
     infractions = {

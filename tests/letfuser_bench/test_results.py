@@ -410,3 +410,20 @@ def test_the_checksum_leaves_out_wall_clock_time_only(tmp_path):
     assert results_mod.records_sha256([a]) == results_mod.records_sha256([b])
     b["meta"]["duration_game"] = 99.0
     assert results_mod.records_sha256([a]) != results_mod.records_sha256([b])
+
+
+def test_records_carry_the_lane_length_beside_the_leaderboard_route_length(tmp_path):
+    """meta.route_length is the leaderboard's keypoint length, meta.lane_length the lane length:
+    a file with both verifies on resume; a lane_length that is not a number is refused."""
+    path = tmp_path / "r.json"
+    rf = ResultsFile.create(path, IDENTITY, 2)
+    rf.add_record(build_route_record(index=0, route_id=0, status="Completed", route_completion=100.0, events=[],
+                                     route_length_m=88.0, duration_game_s=5.0, duration_system_s=1.0,
+                                     lane_length_m=100.0))
+    data = on_disk(path)
+    assert data["_checkpoint"]["records"][0]["meta"]["lane_length"] == 100.0
+    assert data["_checkpoint"]["global_record"]["meta"]["total_length"] == 88.0
+    ResultsFile.open(path, IDENTITY, 2, resume=True)
+    _edit(path, lambda d: d["_checkpoint"]["records"][0]["meta"].__setitem__("lane_length", "long"))
+    with pytest.raises(ResultsFileError, match="meta.lane_length must be a finite number"):
+        ResultsFile.open(path, IDENTITY, 2, resume=True)

@@ -12,10 +12,17 @@ def test_lb1_numbers_match_the_spec():
     assert (r.penalty_collision_pedestrian, r.penalty_collision_vehicle, r.penalty_collision_layout,
             r.penalty_red_light, r.penalty_stop_sign) == (0.50, 0.60, 0.65, 0.70, 0.80)
     assert r.outside_lanes_penalised
-    assert (r.collision_dedup_time_s, r.collision_dedup_distance_m) == (5.0, 3.0)
-    assert r.red_light_distance_m == 15.0 and r.stop_speed_mps == 0.1
-    assert (r.outside_lane_margin_m, r.wrong_way_heading_deg,
-            r.wrong_way_heading_after_junction_deg) == (1.3, 150.0, 120.0)
+    # CollisionTest: MAX_ID_TIME, MIN_AREA_OF_COLLISION, MAX_AREA_OF_COLLISION
+    assert (r.collision_dedup_time_s, r.collision_dedup_distance_m, r.collision_forget_distance_m) == (5.0, 3.0, 5.0)
+    # RunningRedLightTest: DISTANCE_LIGHT, the tail segment -0.8 * extent.x .. -extent.x - 1, line 0.4 * width a side
+    assert (r.red_light_distance_m, r.red_light_tail_near_fraction, r.red_light_tail_far_extra_m,
+            r.red_light_line_half_width_fraction) == (15.0, 0.8, 1.0, 0.4)
+    # RunningStopTest: SPEED_THRESHOLD, PROXIMITY_THRESHOLD, WAYPOINT_STEP, multi_step; CARLA 0.9.10's stop box
+    assert (r.stop_speed_mps, r.stop_proximity_m, r.stop_waypoint_step_m, r.stop_lookahead_points,
+            r.stop_box_lane_width_fraction) == (0.1, 50.0, 1.0, 20, 0.9)
+    # OutsideRouteLanesTest: ALLOWED_OUT_DISTANCE, MAX_ALLOWED_WAYPOINT_ANGLE, MAX_ALLOWED_VEHICLE_ANGLE, WINDOWS_SIZE
+    assert (r.outside_lane_margin_m, r.wrong_way_heading_deg, r.wrong_way_heading_after_junction_deg,
+            r.outside_lanes_window_points) == (1.3, 150.0, 120.0, 3)
     assert (r.route_deviation_max_m, r.route_deviation_min_m, r.route_deviation_max_fraction) == (30.0, 15.0, 0.30)
     assert (r.blocked_time_s, r.blocked_speed_mps) == (180.0, 0.1)
     assert (r.completion_window_points, r.completion_min_percentage, r.completion_distance_m) == (2, 99.0, 10.0)

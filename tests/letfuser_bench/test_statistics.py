@@ -129,11 +129,13 @@ def test_global_record_hand_computed():
     assert g["scores"]["score_penalty"] == pytest.approx((0.6 + 0.56 + 0) / 3)
     # DS is the mean of per-route products, not mean RC x mean IP
     assert g["scores"]["score_composed"] != pytest.approx(50.0 * (0.6 + 0.56) / 3)
-    # sample std devs over 3 values, the missing route as 0
-    assert g["scores_std_dev"]["score_composed"] == pytest.approx(math.sqrt(1802.6666667 / 2))
-    assert g["scores_std_dev"]["score_route"] == pytest.approx(50.0)
-    # IP: mean 0.386667; squared deviations 0.045511 + 0.030044 + 0.149511 = 0.225067; / 2; sqrt
-    assert g["scores_std_dev"]["score_penalty"] == pytest.approx(0.335460, rel=1e-5)
+    # leaderboard 1.0's deviations: the routes that ran, from the means over all 3, / (3 - 1);
+    # the route that never ran is left out (it counted as 0 before: sqrt(1802.67 / 2) = 30.02 for DS)
+    # DS: (60 - 29.333)^2 + (28 - 29.333)^2 = 942.222; / 2; sqrt
+    assert g["scores_std_dev"]["score_composed"] == pytest.approx(math.sqrt(942.2222222 / 2))
+    assert g["scores_std_dev"]["score_route"] == pytest.approx(math.sqrt(2500.0 / 2))
+    # IP: mean 0.386667; squared deviations 0.045511 + 0.030044 = 0.075556; / 2; sqrt
+    assert g["scores_std_dev"]["score_penalty"] == pytest.approx(0.194365, rel=1e-5)
     # km driven = 1.0 * 0.2 + 0.5 * 0.4 = 0.4 km; per km = count / 0.4
     assert km_driven(three_routes()) == pytest.approx(0.4)
     inf = g["infractions"]
@@ -190,3 +192,24 @@ def test_messages_in_leaderboard_wording():
     assert red_light_message(5, (3.0, 4.0)) == "Agent ran a red light 5 at (x=3.0, y=4.0, z=0.0)"
     assert outside_lanes_message(12.0654, 39.5432) == \
         "Agent went outside its route lanes for about 12.065 meters (39.54% of the completed route)"
+
+
+def test_std_dev_with_every_route_run_is_the_sample_deviation():
+    """With no route missing, leaderboard 1.0's deviation is the plain sample (n - 1) deviation."""
+    rs = [record(i, rc, [], "Failed - Agent timed out") for i, rc in enumerate((20.0, 40.0, 90.0))]
+    g = build_global_record(rs, total_routes=3)
+    mean = 50.0
+    assert g["scores_std_dev"]["score_route"] == pytest.approx(
+        math.sqrt(((20 - mean) ** 2 + (40 - mean) ** 2 + (90 - mean) ** 2) / 2))
+
+
+def test_route_record_keeps_the_lane_length_as_an_extra_field():
+    """meta.route_length is the leaderboard's (keypoint lines); the lane length rides along."""
+    r = build_route_record(index=0, route_id=0, status="Completed", route_completion=100.0, events=[],
+                           route_length_m=88.0, duration_game_s=1.0, duration_system_s=1.0, lane_length_m=100.0)
+    assert r["meta"] == {"route_length": 88.0, "duration_game": 1.0, "duration_system": 1.0, "lane_length": 100.0}
+    assert km_driven([r]) == pytest.approx(0.088)  # per-km rates use the leaderboard's length
+    assert "lane_length" not in record(0, 100.0, [], "Completed")["meta"]
+    with pytest.raises(ValueError, match="lane_length_m"):
+        build_route_record(index=0, route_id=0, status="Completed", route_completion=100.0, events=[],
+                           route_length_m=88.0, duration_game_s=1.0, duration_system_s=1.0, lane_length_m=-1.0)
