@@ -1,4 +1,4 @@
-"""One simulated world: a town, its traffic, the ego, collisions; stepped at 20 Hz.
+"""One simulated world: a town, its traffic, the ego, rigid collisions; stepped at 20 Hz.
 
 This is the physics layer under :class:`letfuser_bench.envs.driving_env.DrivingEnv` (which
 adds sensors, routes and the Gymnasium contract). It knows nothing of agents
@@ -21,6 +21,11 @@ from letfuser_bench.envs.world.town import Town, make_town
 __all__ = ["DT", "Collision", "World"]
 
 DT = 0.05  #: simulation step [s] (20 Hz, as the leaderboard runs)
+#: Contact resolution: the ego is put back to within this fraction of its tick's motion from
+#: the obstacle it drove into (2⁻¹⁶: under 0.04 mm at 150 km/h), so that, pressed against it
+#: under throttle, it reads a speed of 0 (below the leaderboard's 0.1 m/s "blocked" speed).
+CONTACT_TOLERANCE = 2.0 ** -16
+CONTACT_MARGIN = 1e-3  #: clearance added when something pushes into the ego [m]
 
 
 @dataclass(frozen=True)
@@ -143,14 +148,56 @@ class World:
         report.collisions = self.ego_collisions()
         solid = [c for c in report.collisions if c.cls != CollisionClass.PEDESTRIAN]
         if solid:
-            # the ego stops and is pushed out of what it hit (so it can drive away again)
-            push = np.zeros(2)
-            for corners in self._solid_corners(solid):
-                push += separation_vector(self.ego.corners() + push, corners)
-            norm = float(np.linalg.norm(push))
-            self.ego.crash_stop(push * (1.0 + 0.02 / max(norm, 1e-9)) if norm > 0 else push, DT)
-        del previous
+            self._rigid_contact(previous, self._solid_corners(solid))
+            self._locate_ego()
         return report
+
+    def _rigid_contact(self, previous: EgoState, obstacles: list[np.ndarray]) -> None:
+        """Stop the ego against what it hit this tick, as a rigid contact does.
+
+        If the ego drove into the obstacles (its pose at the start of the tick was clear of
+        them), it is put back along this tick's motion to the last clear pose (found by
+        bisection to within :data:`CONTACT_TOLERANCE` of the tick's motion) and loses all its
+        speed, so a car pressing into a wall stands still against it. If something moved into
+        a clear-standing ego instead (a vehicle), the ego is pushed out of it by the least
+        translation plus :data:`CONTACT_MARGIN`.
+        """
+        if not obstacles:
+            return
+        moved = self.ego.state
+        params = self.ego_params
+        others = np.array(obstacles)
+        d_yaw = float((moved.yaw - previous.yaw + np.pi) % (2 * np.pi) - np.pi)
+
+        def pose(f: float) -> tuple[float, float, float]:
+            return (previous.x + f * (moved.x - previous.x), previous.y + f * (moved.y - previous.y),
+                    previous.yaw + f * d_yaw)
+
+        def touches(x: float, y: float, yaw: float) -> bool:
+            c = box_corners_2d(np.array([[x, y]]), np.array([params.length]), np.array([params.width]),
+                               np.array([yaw]))
+            return bool(boxes_overlap(np.repeat(c, len(others), 0), others).any())
+
+        if not touches(*pose(0.0)):
+            clear, hit = 0.0, 1.0
+            while hit - clear > CONTACT_TOLERANCE:
+                mid = 0.5 * (clear + hit)
+                if touches(*pose(mid)):
+                    hit = mid
+                else:
+                    clear = mid
+            x, y, yaw = pose(clear)
+        else:
+            x, y, yaw = moved.x, moved.y, moved.yaw
+            push = np.zeros(2)
+            corners = self.ego.corners()
+            for other in obstacles:
+                push += separation_vector(corners + push, other)
+            norm = float(np.linalg.norm(push))
+            if norm > 0:
+                push *= 1.0 + CONTACT_MARGIN / norm
+            x, y = x + float(push[0]), y + float(push[1])
+        self.ego.stop_against(x, y, yaw, DT, previous.speed)
 
     def _solid_corners(self, hits: list[Collision]) -> list[np.ndarray]:
         out = []

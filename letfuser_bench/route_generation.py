@@ -234,6 +234,41 @@ def write_verification(out: Path, file: str, results: dict[int, tuple[str, float
     os.replace(tmp, rec_path)
 
 
+class ResultsMismatch(ValueError):
+    """A results file cannot stand for the verification run (one line: what and how to fix)."""
+
+
+def results_as_verification(results_path: Path, out: Path) -> tuple[str, dict[int, tuple[str, float]]]:
+    """Read a finished ``python -m letfuser_bench.run --scenario 1WN --agent expert`` results file
+    (seed 0, one repetition, rule set lb1, the whole route file) as the verification of the shipped
+    set it ran: the same drives :func:`expert_status` makes. Returns (route file name, {slot:
+    (status, RC)}); raises :class:`ResultsMismatch` when the file is not such a run of a set in ``out``.
+    """
+    try:
+        data = json.loads(Path(results_path).read_text())
+        ident = data["_letfuser_bench"]["identity"]
+        ck = data["_checkpoint"]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise ResultsMismatch(f"{results_path}: not a readable results file of letfuser_bench.run ({exc})") from exc
+    want = {"agent": "letfuser_bench.agents.expert:ExpertAgent", "scenario": "1WN", "seed": 0, "repetitions": 1,
+            "ruleset": "lb1", "shard": ""}
+    for key, value in want.items():
+        if ident.get(key) != value:
+            raise ResultsMismatch(f"{results_path}: {key} is {ident.get(key)!r}, the verification needs {value!r}; "
+                                  "rerun with --scenario 1WN --agent expert and no --seed/--repetitions/--shard")
+    digest = ident.get("route_file_sha256")
+    match = [spec.file for spec in SETS if (out / spec.file).is_file() and file_digest(out / spec.file) == digest]
+    if not match:
+        raise ResultsMismatch(f"{results_path}: its route file (sha256 {digest}) is none of the sets in {out}; "
+                              "run the expert on a shipped set")
+    n = len(_routes_of_file(out / match[0]))
+    records = sorted(ck.get("records", []), key=lambda r: r["index"])
+    if [r["index"] for r in records] != list(range(n)):
+        raise ResultsMismatch(f"{results_path}: has {len(records)} of the {n} routes of {match[0]}; "
+                              "finish the run (--resume) first")
+    return match[0], {int(r["index"]): (str(r["status"]), float(r["scores"]["score_route"])) for r in records}
+
+
 def _routes_of_file(path: Path) -> list[tuple]:
     from letfuser_bench.routes import parse_route_file
 
@@ -249,8 +284,33 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", default="2", help="expert verification processes (0: generate without verifying)")
     ap.add_argument("--verify-only", action="store_true",
                     help="do not generate: run the expert on the existing files and record the result")
+    ap.add_argument("--from-results", nargs="+", default=[], metavar="FILE",
+                    help="do not drive: record as verification the finished results files of "
+                         "'python -m letfuser_bench.run --scenario 1WN --agent expert --routes SET' (same drives)")
     args = ap.parse_args(argv)
     out = Path(args.out)
+    if args.from_results:
+        if args.only or args.verify_only:
+            print("error: --from-results takes neither --only nor --verify-only (the files name their sets)",
+                  file=sys.stderr)
+            return 2
+        try:
+            verified = [results_as_verification(Path(f), out) for f in args.from_results]
+        except ResultsMismatch as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        incomplete = []
+        for file, results in verified:
+            write_verification(out, file, results)
+            done = sum(st == STATUS_COMPLETED for st, _ in results.values())
+            print(f"{file}: expert completed {done}/{len(results)} in 1WN (from the results file)")
+            if done < len(results):
+                incomplete.append(file)
+        if incomplete:
+            print(f"the expert did not complete every route of {', '.join(incomplete)} (see verified.json)",
+                  file=sys.stderr)
+            return 1
+        return 0
     only = {x for x in args.only.split(",") if x}
     names = {spec.file for spec in SETS}
     try:

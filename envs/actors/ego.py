@@ -2,9 +2,11 @@
 
 Controls are ``steer ∈ [-1, 1]`` (positive turns right, towards +y, as in
 CARLA), ``throttle ∈ [0, 1]`` and ``brake ∈ [0, 1]``. The longitudinal model is
-plain: throttle gives a bounded drive acceleration that fades with speed,
-rolling and air drag slow the car, brake decelerates up to :data:`MAX_BRAKE`;
-the car never reverses. Constants approximate CARLA's default Lincoln MKZ.
+an engine whose damping falls with throttle (as PhysX's, which CARLA drives), so
+that the steady speed is a steep, non-linear function of throttle, with a lag,
+drivetrain losses, air drag and brakes up to the tyres' grip; the car never
+reverses. :class:`EgoParams` holds the constants, calibrated against what CARLA
+users report for the leaderboard's Lincoln MKZ (see ``docs/vehicle.md``).
 """
 from __future__ import annotations
 
@@ -21,7 +23,21 @@ __all__ = ["EgoParams", "EgoState", "EgoVehicle"]
 
 @dataclass(frozen=True)
 class EgoParams:
-    """Vehicle constants.
+    """Vehicle constants, calibrated so that the car answers throttle and brake as CARLA's
+    leaderboard ego car (Lincoln MKZ 2017) is reported to (``docs/vehicle.md`` has the table,
+    measured by ``benchmarks/vehicle_response.py``, and the sources).
+
+    Longitudinal model (per unit mass, while moving forward)::
+
+        a = t·drive_accel − D(t)·v − drivetrain_loss − air_drag·v² − brake·max_brake
+        D(t) = damping_full + (damping_zero − damping_full)·(1 − t)²
+
+    with ``t`` the throttle after a first-order lag of ``throttle_time_constant``. ``D`` is
+    PhysX's engine damping, which CARLA interpolates between its full-throttle and
+    zero-throttle (clutch engaged) rates; the square stands in for the automatic gearbox,
+    which makes the steady speed grow much faster than linearly with throttle. The engine
+    part ``t·drive_accel − D(t)·v`` never brakes harder than ``max_engine_brake``, and the
+    total deceleration never exceeds ``max_decel`` (tyre grip).
 
     Attributes:
         wheelbase: [m]; rear_overhang: rear axle to the rear bumper [m].
@@ -29,11 +45,17 @@ class EgoParams:
         max_steer_deg: front-wheel angle at ``steer = ±1`` when standing [deg] (CARLA MKZ: 70°).
         steer_fade_speed: speed at which the reachable wheel angle has halved [m/s].
         steer_time_constant: first-order lag of the wheel angle [s].
-        max_drive_accel: acceleration at full throttle from standstill [m/s²].
-        max_speed: speed at which the drive force vanishes [m/s].
-        max_brake: deceleration at full brake [m/s²].
-        rolling: rolling-resistance deceleration [m/s²]; air_drag: [1/m] (a = air_drag·v²).
-        engine_brake: deceleration with throttle 0 while moving [m/s²].
+        drive_accel: engine drive per unit (lagged) throttle, before losses [m/s²].
+        damping_full: engine damping at full throttle [1/s].
+        damping_zero: engine damping at zero throttle, clutch engaged [1/s].
+        throttle_time_constant: first-order lag of the engine's response to throttle [s].
+        drivetrain_loss: speed-independent resistance (rolling, drivetrain friction) [m/s²];
+            with ``drive_accel`` it sets the throttle below which the car does not move
+            (``drivetrain_loss / drive_accel`` = 0.15).
+        air_drag: [1/m] (a = air_drag·v²; ½·ρ·c_d·A/m with c_d 0.3, A 2.3 m², m 1845 kg).
+        max_engine_brake: strongest engine braking (throttle released) [m/s²].
+        max_brake: deceleration from the brakes alone at ``brake = 1`` [m/s²].
+        max_decel: strongest total deceleration (tyre grip) [m/s²].
     """
 
     wheelbase: float = 2.85
@@ -44,12 +66,19 @@ class EgoParams:
     max_steer_deg: float = 70.0
     steer_fade_speed: float = 25.0
     steer_time_constant: float = 0.1
-    max_drive_accel: float = 4.5
-    max_speed: float = 45.0
+    drive_accel: float = 4.5
+    damping_full: float = 0.0787
+    damping_zero: float = 0.808
+    throttle_time_constant: float = 0.25
+    drivetrain_loss: float = 0.675
+    air_drag: float = 2.3e-4
+    max_engine_brake: float = 2.0
     max_brake: float = 8.0
-    rolling: float = 0.15
-    air_drag: float = 3.0e-4
-    engine_brake: float = 0.3
+    max_decel: float = 8.0
+
+    def engine_damping(self, throttle: float) -> float:
+        """Engine damping ``D(t)`` [1/s] at (lagged) throttle ``t ∈ [0, 1]``."""
+        return self.damping_full + (self.damping_zero - self.damping_full) * (1.0 - throttle) ** 2
 
 
 @dataclass(frozen=True)
@@ -61,6 +90,7 @@ class EgoState:
         yaw: heading [rad]; speed: forward speed [m/s] (never negative).
         accel: longitudinal acceleration [m/s²]; lateral_accel: [m/s²]; yaw_rate: [rad/s].
         steer_angle: front-wheel angle [rad].
+        z: ground height [m]; engine_throttle: the engine's lagged throttle response [0, 1].
     """
 
     x: float
@@ -72,6 +102,7 @@ class EgoState:
     yaw_rate: float = 0.0
     steer_angle: float = 0.0
     z: float = 0.0
+    engine_throttle: float = 0.0
 
     @property
     def position(self) -> np.ndarray:
@@ -119,6 +150,19 @@ class EgoVehicle:
         return BoxSet.concat([body, cabin])
 
     # -------------------------------------------------------------- dynamics
+    def longitudinal_accel(self, speed: float, engine_throttle: float, brake: float) -> float:
+        """Acceleration [m/s²] at ``speed`` [m/s] (≥ 0) under lagged throttle and brake.
+
+        At standstill the result is never negative (the car does not reverse) and is zero
+        unless the drive beats the losses and the brake.
+        """
+        p = self.params
+        engine = max(engine_throttle * p.drive_accel - p.engine_damping(engine_throttle) * speed, -p.max_engine_brake)
+        acc = engine - p.drivetrain_loss - p.air_drag * speed * speed - brake * p.max_brake
+        if speed <= 0.0:
+            return max(acc, 0.0)
+        return max(acc, -p.max_decel)
+
     def step(self, steer: float, throttle: float, brake: float, dt: float) -> EgoState:
         """Advance by ``dt`` [s] under a (clipped) control; returns the new state."""
         p = self.params
@@ -131,9 +175,9 @@ class EgoVehicle:
         target = math.radians(p.max_steer_deg) * fade * steer
         alpha = 1.0 - math.exp(-dt / p.steer_time_constant)
         delta = s.steer_angle + (target - s.steer_angle) * alpha
-        drive = throttle * p.max_drive_accel * max(0.0, 1.0 - v / p.max_speed)
-        resist = (p.rolling + p.air_drag * v * v + (p.engine_brake if throttle < 1e-3 else 0.0)) if v > 0 else 0.0
-        acc = drive - resist - brake * p.max_brake
+        beta = 1.0 - math.exp(-dt / p.throttle_time_constant)
+        engine = s.engine_throttle + (throttle - s.engine_throttle) * beta
+        acc = self.longitudinal_accel(v, engine, brake)
         v_new = max(v + acc * dt, 0.0)
         acc_eff = (v_new - v) / dt
         v_mid = 0.5 * (v + v_new)
@@ -147,11 +191,14 @@ class EgoVehicle:
         centre = rear + back * np.array([math.cos(yaw_new), math.sin(yaw_new)])
         yaw_new = float((yaw_new + math.pi) % (2 * math.pi) - math.pi)
         self.state = EgoState(float(centre[0]), float(centre[1]), yaw_new, v_new, acc_eff, v_mid * yaw_rate, yaw_rate,
-                              delta, s.z)
+                              delta, s.z, engine)
         return self.state
 
-    def crash_stop(self, push: np.ndarray, dt: float) -> None:
-        """After hitting something solid: move out of it by ``push`` [m] and stop."""
+    def stop_against(self, x: float, y: float, yaw: float, dt: float, speed_before: float) -> None:
+        """Rigid contact: put the body at pose (``x``, ``y`` [m], ``yaw`` [rad]) touching what it
+        hit and take away all its speed (it has no sideways freedom, so no part of the speed can
+        slide along the obstacle). ``speed_before`` [m/s] is the speed at the start of the tick,
+        so that the reported acceleration is the tick's mean."""
         s = self.state
-        self.state = EgoState(s.x + float(push[0]), s.y + float(push[1]), s.yaw, 0.0, -s.speed / dt, 0.0, 0.0,
-                              s.steer_angle, s.z)
+        self.state = EgoState(float(x), float(y), float(yaw), 0.0, -speed_before / dt, 0.0, 0.0, s.steer_angle, s.z,
+                              s.engine_throttle)
