@@ -81,7 +81,7 @@ class ExpertAgent(AutonomousAgent):
         self._world: Any = None
         self._route: Any = None
         self._index = 0
-        self._stopped_at: set[int] = set()
+        self._stopped_at: list[float] = []  # route metres [m] of the stop lines stopped at
         self._decision: ExpertDecision | None = None
 
     @property
@@ -193,14 +193,15 @@ class ExpertAgent(AutonomousAgent):
         half = 0.5 * self._world.ego_params.length
         cap = math.inf
         for lane, d in self._upcoming_stop_lines(("stop",), 10.0):
-            if lane in self._stopped_at:
+            line = float(self._route.cum[self._index]) + d  # its route metre: a line passed twice is two stops
+            if any(abs(line - done) < 3.0 for done in self._stopped_at):
                 continue
             d_front = d - half
             if d_front <= 2.4 and speed < 0.1:  # stopped inside the stop sign's trigger area
                 if self._junction_busy(lane):
                     cap = 0.0  # wait: another vehicle has the junction
                     continue
-                self._stopped_at.add(lane)
+                self._stopped_at.append(line)
                 continue
             if -0.5 < d_front <= 10.0:
                 cap = min(cap, math.sqrt(2.0 * 1.0 * max(d_front - 1.5, 0.0)))
@@ -297,9 +298,14 @@ def _to_local(vec: np.ndarray, yaw: float) -> np.ndarray:
 
 
 def _lane_forecast(world: Any, i: int, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Positions and headings of NPC ``i`` following its lane (and the next) at constant speed."""
+    """Positions and headings of NPC ``i`` following its lane (and the next) at constant speed;
+    a free-pose actor (a cyclist crossing off the lanes) goes straight along its heading."""
     veh = world.traffic.vehicles
     L = world.town.lanes
+    if veh.free_pose[i]:
+        heading = np.array([math.cos(veh.yaw[i]), math.sin(veh.yaw[i])])
+        pos = np.array([veh.x[i], veh.y[i]]) + np.outer(times * veh.v[i], heading)
+        return pos, np.full(times.size, veh.yaw[i])
     s = veh.s[i] + veh.v[i] * times
     lane = np.full(times.size, veh.lane[i])
     over = s > L.length[veh.lane[i]]

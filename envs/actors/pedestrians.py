@@ -19,10 +19,12 @@ from enum import IntEnum
 import numpy as np
 
 from letfuser_bench.envs.actors.collision import CollisionClass, Footprints
-from letfuser_bench.envs.world.geometry import BoxSet
+from letfuser_bench.envs.world.geometry import SHAPE_FLAT_ONLY, SHAPE_PEDESTRIAN, BoxSet
 from letfuser_bench.envs.world.semantics import Tag
 from letfuser_bench.envs.world.sidewalks import KERB_HEIGHT, Sidewalks
 from letfuser_bench.envs.world.signals import TrafficLights, WalkState
+
+WALK_CYCLE_LENGTH = 1.4  #: [m] walked per stride cycle (two steps; drawn walking, detailed look)
 
 __all__ = ["PedState", "Pedestrians"]
 
@@ -164,10 +166,14 @@ class Pedestrians:
         z0 = np.where(self.state[idx] == PedState.WALK, KERB_HEIGHT, 0.0)
         z0 = np.where(self.state[idx] == PedState.WAIT, KERB_HEIGHT, z0)
         sem = np.full(idx.size, Tag.PEDESTRIAN, np.uint8)
+        # appearance (detailed look): the legs box is the envelope, drawn with limbs; the torso box is flat-only
+        walking = self.state[idx] != PedState.WAIT
+        stride = (self.time * self.speed[idx] / WALK_CYCLE_LENGTH + 0.37 * self.uid[idx]) * 2 * np.pi
         legs = BoxSet(c, z0, np.full(idx.size, 0.3), np.full(idx.size, 0.4), 0.47 * h, self.yaw[idx], sem,
-                      np.full((idx.size, 3), 50, np.uint8))
+                      np.full((idx.size, 3), 50, np.uint8), shape=np.full(idx.size, SHAPE_PEDESTRIAN, np.uint8),
+                      variant=self.uid[idx].astype(np.uint32), phase=np.where(walking, stride, 0.0), full_height=h)
         torso = BoxSet(c, z0 + 0.47 * h, np.full(idx.size, 0.32), np.full(idx.size, 0.5), 0.53 * h, self.yaw[idx], sem,
-                       self.color[idx])
+                       self.color[idx], shape=np.full(idx.size, SHAPE_FLAT_ONLY, np.uint8))
         return BoxSet.concat([legs, torso])
 
     # ----------------------------------------------------------------- stepping

@@ -25,10 +25,12 @@ import numpy as np
 
 from letfuser_bench.envs.actors.collision import CollisionClass, Footprints
 from letfuser_bench.envs.actors.kinds import KIND_SPECS, VEHICLE_COLORS, Kind
-from letfuser_bench.envs.world.geometry import BoxSet
+from letfuser_bench.envs.world.geometry import SHAPE_CYCLIST, SHAPE_FLAT_ONLY, SHAPE_VEHICLE, BoxSet
 from letfuser_bench.envs.world.network import MERGE, SIGNAL, STOP, RoadGraph
 from letfuser_bench.envs.world.semantics import Tag
 from letfuser_bench.envs.world.signals import LightState, TrafficLights
+
+PEDAL_CYCLE_LENGTH = 2.1  #: [m] a cyclist travels per crank turn (drawn pedalling, detailed look)
 
 __all__ = ["VehicleFleet", "ObstacleEntry", "IDM_DELTA"]
 
@@ -37,6 +39,10 @@ MAX_BRAKE = 9.0  #: emergency deceleration limit of NPCs [m/s²]
 YELLOW_DECEL = 3.5  #: a vehicle stops at yellow if it can with this deceleration [m/s²]
 LANE_CHANGE_SPEED = 1.0  #: lateral speed while changing lane [m/s]
 LOOKAHEAD = 60.0  #: distance inspected for stop lines and crosswalks [m]
+SCRIPTED_ACCEL = 4.0  #: acceleration limit of a vehicle following a scripted speed (1WA actors) [m/s²]
+#: arc length given to a free-pose vehicle that is off every lane: it sorts after the end of
+#: its lane (lanes are shorter, keys are :data:`_KEY_SCALE` apart), where it leads no one [m]
+OFF_LANES_S = 5.0e4
 _KEY_SCALE = 1.0e5  #: lane id → sort-key offset (longer than any lane) [m]
 
 
@@ -109,6 +115,12 @@ class VehicleFleet:
         self.forced_until = np.full(n, -np.inf)
         self.frozen_until = np.full(n, -np.inf)  # stands still (hazard lights) until [s]
         self.paths: dict[int, list[int]] = {}  # slot → lanes to take next, in order
+        # scripted actors (1WA): a speed to hold (NaN: off; it caps IDM, or replaces it for a
+        # vehicle that ignores rules), no lane changes, or a pose set from outside every tick
+        # (a cyclist crossing the road off the lanes)
+        self.scripted_speed = np.full(n, np.nan)  # [m/s]
+        self.hold_lane = np.zeros(n, bool)
+        self.free_pose = np.zeros(n, bool)
         self.frame = 0
         self.time = 0.0
         self._next_uid = 1
@@ -211,6 +223,9 @@ class VehicleFleet:
         self.forced_decel[i] = 0.0
         self.forced_until[i] = -np.inf
         self.frozen_until[i] = -np.inf
+        self.scripted_speed[i] = np.nan
+        self.hold_lane[i] = False
+        self.free_pose[i] = False
         self.paths.pop(i, None)
         self._update_pose(np.array([i]))
         return i
@@ -221,6 +236,24 @@ class VehicleFleet:
         self.paths[slot] = lanes[2:]
         self.next_lane[slot] = lanes[0] if lanes else self._pick_successor(int(self.lane[slot]))
         self.next_lane2[slot] = lanes[1] if len(lanes) > 1 else self._pick_successor(int(self.next_lane[slot]))
+
+    def set_free_pose(self, slot: int, xy: np.ndarray, yaw: float, speed: float) -> None:
+        """Place free-pose vehicle ``slot`` at ``xy`` [m] heading ``yaw`` [rad] moving at ``speed`` [m/s].
+
+        While it is on a lane (within half the lane's width plus 0.5 m of its centre) its lane
+        and arc length are that lane's, so NPCs on it see it as a leader; off the lanes it
+        keeps its lane and gets the arc length :data:`OFF_LANES_S`, where it leads no one."""
+        if not self.free_pose[slot]:
+            raise ValueError(f"vehicle slot {slot} is not free-pose: set free_pose[{slot}] first")
+        lane, s, _lat, dist = self.lanes.project(np.asarray(xy, np.float64))
+        if lane >= 0 and dist < 0.5 * float(self.lanes.width[lane]) + 0.5:
+            self.lane[slot] = lane
+            self.s[slot] = min(max(float(s), 0.0), float(self.lanes.length[lane]))
+        else:
+            self.s[slot] = OFF_LANES_S
+        self.x[slot], self.y[slot] = float(xy[0]), float(xy[1])
+        self.yaw[slot] = yaw
+        self.v[slot] = speed
 
     def retire(self, idx: np.ndarray) -> None:
         """Remove vehicles (slot indices)."""
@@ -260,13 +293,19 @@ class VehicleFleet:
         cyc = self.kind[idx] == Kind.CYCLIST
         body_h = np.where(cyc, 1.0, H * 0.55)
         sem = np.full(idx.size, Tag.VEHICLE, np.uint8)
-        body = BoxSet(c, np.zeros(idx.size), L, np.where(cyc, 0.25, W), body_h, yaw, sem, self.color[idx])
+        # appearance (detailed look): the body box is the actor's envelope, drawn shaped; the cabin is flat-only
+        shape = np.where(cyc, SHAPE_CYCLIST, SHAPE_VEHICLE).astype(np.uint8)
+        pedal = np.where(cyc, (self.time * self.v[idx] / PEDAL_CYCLE_LENGTH) * 2 * np.pi, 0.0)
+        body = BoxSet(c, np.zeros(idx.size), L, np.where(cyc, 0.25, W), body_h, yaw, sem, self.color[idx],
+                      shape=shape, variant=self.uid[idx].astype(np.uint32), phase=pedal,
+                      full_height=np.where(cyc, 1.75, H))
         fwd = np.stack([np.cos(yaw), np.sin(yaw)], 1)
         cab_shift = np.where(cyc, -0.15, -0.08 * L)
         cab_color = np.where(cyc[:, None], np.array([[60, 60, 200]], np.uint8),
                              (self.color[idx] * 0.6).astype(np.uint8))
         cabin = BoxSet(c + fwd * cab_shift[:, None], body_h, np.where(cyc, 0.45, 0.55 * L),
-                       np.where(cyc, 0.5, 0.92 * W), np.where(cyc, 0.75, H - body_h), yaw, sem, cab_color)
+                       np.where(cyc, 0.5, 0.92 * W), np.where(cyc, 0.75, H - body_h), yaw, sem, cab_color,
+                       shape=np.full(idx.size, SHAPE_FLAT_ONLY, np.uint8))
         return BoxSet.concat([body, cabin])
 
     # ------------------------------------------------------------------ stepping
@@ -386,15 +425,23 @@ class VehicleFleet:
         a_stop = self._idm_interaction(idx, v, np.zeros(idx.size), stop_dist)
         acc = np.minimum(a_free + 0.0, np.minimum(a_free + a_lead, a_free + a_stop))
         acc = np.clip(acc, -MAX_BRAKE, self.a_max[idx])
+        target = self.scripted_speed[idx]
+        scripted = np.isfinite(target)
+        if scripted.any():
+            # a scripted speed caps IDM; one that also ignores rules ignores its leaders too
+            acc_s = np.clip((np.nan_to_num(target) - v) / dt, -MAX_BRAKE, SCRIPTED_ACCEL)
+            acc = np.where(scripted, np.where(self.ignore_rules[idx], acc_s, np.minimum(acc_s, acc)), acc)
         forced = time < self.forced_until[idx]
         acc = np.where(forced, np.minimum(acc, -self.forced_decel[idx]), acc)
         frozen = time < self.frozen_until[idx]
         acc = np.where(frozen, -MAX_BRAKE, acc)
+        free = self.free_pose[idx]
+        acc = np.where(free, 0.0, acc)
         self.a[idx] = acc
 
         # ---- integrate
         v_new = np.maximum(v + acc * dt, 0.0)
-        ds = np.maximum(0.5 * (v + v_new) * dt, 0.0)
+        ds = np.where(free, 0.0, np.maximum(0.5 * (v + v_new) * dt, 0.0))
         self.v[idx] = v_new
         self.s[idx] = s + ds
         # lane-change lateral relaxation
@@ -403,10 +450,10 @@ class VehicleFleet:
         self.lat[idx] = lat - np.sign(lat) * step_lat
         done_change = (np.abs(self.lat[idx]) < 0.8) & (self.prev_lane[idx] >= 0)
         self.prev_lane[idx[done_change]] = -1
-        self._advance_lanes(idx)
+        self._advance_lanes(idx[~free])
         if self.frame % 2 == 0:
             self._lane_changes(idx, order, skey, s_lane, e_s, e_half, e_v)
-        self._update_pose(idx)
+        self._update_pose(idx[~free])
 
     def _key_positions(self, lane: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         L = self.lanes
@@ -574,6 +621,7 @@ class VehicleFleet:
     def _lane_changes(self, idx, order, skey, s_lane, e_s, e_half, e_v) -> None:
         L = self.lanes
         sel = ((self.uid[idx] + self.frame // 2) % 10 == 0) & ~self.ignore_rules[idx]
+        sel &= ~self.hold_lane[idx] & ~self.free_pose[idx]
         sel &= np.array([int(i) not in self.paths for i in idx], bool) if self.paths else True
         sel &= (self.kind[idx] != Kind.CYCLIST) & (self.prev_lane[idx] < 0) & ~self.is_connector[self.lane[idx]]
         sel &= (L.length[self.lane[idx]] - self.s[idx] > 35.0) & (self.s[idx] > 8.0)

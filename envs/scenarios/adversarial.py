@@ -1,13 +1,47 @@
-"""1WA: scripted adversarial events placed on the route.
+"""1WA: scripted adversarial events placed on the route, each a real conflict.
 
-Every event is built from the route geometry at its trigger and the seeded
-generator of the route, so it is reproducible, and is placed so that a
-driver at the expert's speed (4 m/s) who pays attention can stop in time:
-hazards appear at least 12 m ahead, moving ones at walking or cycling speed.
+An event *fires* when the ego reaches its trigger point on the route (it places its
+actors), and *activates* when its actor starts the hazardous action (the lead brakes,
+the walker steps out, the red-light runner commits). The activation is timed from the
+ego's own speed so that, at that instant:
+
+* an ego that keeps its speed and follows its route collides with the event's actor
+  within a few seconds (the actor is synchronised with the ego's arrival, as
+  scenario_runner's ``SyncArrival`` and ``InTimeToArrivalToLocation`` conditions do);
+* an ego that brakes at once (8 m/s² or less) or yields does not: the actor starts its
+  action early enough (S2: a time gap of :data:`S2_BRAKE_HEADWAY`; crossers: their time
+  to reach the ego's path less :data:`SYNC_LAG`, 1 to 2.4 s; junction actors:
+  :data:`JUNCTION_COMMIT_ETA`) for the expert's speed's stopping distance (1 m at 4 m/s).
+
+What each event does (leaderboard-1.0 scenario numbers; scenario_runner branch
+``leaderboard-1.0``):
+
+1. **S2** (FollowLeadingVehicle): a car appears :data:`S2_DISTANCE` ahead in the ego's
+   lane, cruises slower than the ego and holds its lane; when the time gap to the ego
+   falls to :data:`S2_BRAKE_HEADWAY` it brakes hard (:data:`S2_DECEL`) to a stop, stays
+   stopped in the lane for :data:`S2_HOLD`, then drives on.
+2. **S3** (DynamicObjectCrossing): a van parked at the kerb hides a walker who steps out
+   when the ego's time of arrival matches his, crosses the whole road to the far kerb and
+   is removed only once out of the ego's view. **Jaywalker**: the same without the van.
+3. **S4** (VehicleTurningRoute): a cyclist (a fleet cyclist in free pose: bike and rider)
+   crosses the ego's exit road after the turn, timed likewise.
+4. **S5** / **S6**: a broken-down van stands in the lane / a barrier intrudes into it.
+5. **S7** (OppositeVehicleRunningRedLight): a car on a crossing approach ignores its red
+   light and is timed to reach the crossing point of the two paths with the ego; the ego's
+   approach is held green.
+6. **S8** / **S9** (SignalizedJunctionLeftTurn / RightTurn) and **DoubleGreen**: the
+   ego's approach and a conflicting one get green together; a car on the conflicting one
+   (oncoming straight for S8, crossing from the left into the ego's exit for S9) is timed
+   to meet the ego on the junction.
+
+Every activation is recorded in :attr:`ScenarioRunner.activations` with the ego's state
+and the keys of the event's actors, so that the constant-speed counterfactual can be
+replayed from it (:mod:`letfuser_bench.envs.scenarios.counterfactual`).
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,23 +50,105 @@ from letfuser_bench.envs.actors.collision import CollisionClass
 from letfuser_bench.envs.actors.kinds import Kind
 from letfuser_bench.envs.actors.pedestrians import PedState
 from letfuser_bench.envs.scenarios.base import EVENT_TYPES, TRIGGER_DISTANCE, ScenarioEvent
-from letfuser_bench.envs.simulation import Prop, World
+from letfuser_bench.envs.simulation import DT, PROP_ID_BASE, Prop, World
 from letfuser_bench.envs.world.network import SIGNAL
 from letfuser_bench.envs.world.routing import DenseRoute
 from letfuser_bench.envs.world.semantics import Tag
 from letfuser_bench.envs.world.town import Town
 
-__all__ = ["ScenarioRunner", "random_events", "JUNCTION_EVENTS"]
+__all__ = ["ScenarioRunner", "Activation", "random_events", "JUNCTION_EVENTS", "MID_BLOCK_EVENTS", "EVENT_HANDLERS",
+           "S2_DISTANCE", "S2_BRAKE_HEADWAY", "S2_DECEL", "S2_HOLD", "WALKER_SPEED", "JAYWALKER_SPEED",
+           "CYCLIST_SPEED", "SYNC_MIN_SPEED", "JUNCTION_COMMIT_ETA"]
 
 JUNCTION_EVENTS = ("S4", "S7", "S8", "S9", "DoubleGreen")
 MID_BLOCK_EVENTS = ("S2", "S3", "S5", "S6", "Jaywalker")
+
+# ---- timing shared by the events
+SYNC_MIN_SPEED = 1.0  #: the ego must move at least this fast for an actor to time itself on it [m/s]
+SYNC_LAG = 0.3  #: a crosser reaches the ego's path this long after the ego's front would reach it [s]
+GIVE_UP = 180.0  #: an actor that never activated is dropped this long after its firing (blocked time) [s]
+OUT_OF_VIEW_BEHIND = 3.0  #: a retired actor is this far behind the ego's centre [m] ...
+OUT_OF_VIEW_DISTANCE = 40.0  #: ... or this far from it [m]
+
+# ---- S2: leading vehicle brakes (scenario_runner FollowLeadingVehicle: the lead starts 25 m ahead,
+# brakes with brake 1.0, i.e. the car's full braking)
+S2_DISTANCE = 25.0  #: lead's spawn distance ahead of the trigger [m]
+S2_SPEED_RATIO = 0.6  #: lead cruises at this fraction of the ego's speed, so the ego closes in [-]
+S2_MIN_SPEED = 2.0  #: and at least this fast [m/s]
+S2_BRAKE_HEADWAY = 2.0  #: the lead brakes when the bumper gap is this many seconds of the ego's speed [s]
+S2_DECEL = 8.0  #: the lead's hard braking [m/s²]
+S2_HOLD = 8.0  #: it stands still in the lane this long [s]
+
+# ---- S3 / Jaywalker / S4: crossers
+S3_DISTANCE = 22.0  #: occluder van and walker ahead of the trigger [m]
+WALKER_SPEED = 2.5  #: S3's walker (scenario_runner DynamicObjectCrossing: 2.5 m/s) [m/s]
+JAYWALKER_DISTANCE = 28.0  #: [m]
+JAYWALKER_SPEED = 1.6  #: [m/s]
+S4_AFTER_EXIT = 12.0  #: the cyclist crosses this far after the junction exit [m]
+S4_START_OFFSET = 2.0  #: it waits this far beyond the right road edge [m]
+CYCLIST_SPEED = 3.0  #: [m/s]
+KERB_MARGIN = 1.0  #: a crosser walks on this far past the far road edge, then stands [m]
+CROSSER_LINGER = 30.0  #: it is removed at the latest this long after crossing [s]
+
+# ---- S5 / S6: static obstacles
+S5_DISTANCE = 35.0  #: [m]
+S5_DURATION = 25.0  #: the broken-down van stands this long [s]
+S6_DISTANCE = 30.0  #: [m]
+S6_INTRUSION = 0.25  #: how far the barrier reaches into the lane [m]
+STATIC_ACTIVATION_ETA = 3.0  #: a static obstacle "activates" when the ego is this many seconds away [s]
+
+# ---- S7 / S8 / S9 / DoubleGreen: junction actors
+JUNCTION_SPAWN_ETA = 8.0  #: the actor is placed when the ego is this many seconds from the conflict point [s]
+JUNCTION_COMMIT_ETA = 5.0  #: it fixes its speed (activates) at this ego time of arrival [s]
+JUNCTION_MIN_SPEED = 3.0  #: speed range of a synchronised junction actor [m/s]
+JUNCTION_MAX_SPEED = 14.0  #: [m/s]
+S7_SPEED = 8.0  #: the red-light runner's preferred speed [m/s]
+TURN_TRAFFIC_SPEED = 6.9  #: S8/S9 traffic (scenario_runner SignalizedJunction*Turn: 25 km/h) [m/s]
+JUNCTION_GREEN = 30.0  #: how long the scripted green (or double green) lasts from the firing [s]
+JUNCTION_RELEASE = 12.0  #: the actor becomes ordinary traffic this far past the conflict point [m]
+JUNCTION_TIMEOUT = 60.0  #: a committed junction actor is released at the latest this long after giving up time [s]
+
+#: actor key as collisions report it: (collision class, uid or PROP_ID_BASE + prop index)
+ActorKey = tuple[int, int]
+
+
+@dataclass(frozen=True)
+class Activation:
+    """The moment an event's actor started its hazardous action.
+
+    Attributes:
+        time: simulated time [s].
+        type: event type; name: its label in the route file; trigger: dense route index.
+        ego_index: dense route index nearest the ego then; ego_speed: its speed [m/s].
+        actors: keys (collision class, id) of the event's actors, as collisions report them.
+    """
+
+    time: float
+    type: str
+    name: str
+    trigger: int
+    ego_index: int
+    ego_speed: float
+    actors: frozenset[ActorKey]
+
+
+class _Script:
+    """An event's running behaviour: ``run`` returns False once it is over."""
+
+    activated = False
+
+    def run(self, runner: ScenarioRunner, time: float) -> bool:  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def keys(self, runner: ScenarioRunner) -> frozenset[ActorKey]:  # pragma: no cover - interface
+        raise NotImplementedError
 
 
 @dataclass
 class _Active:
     event: ScenarioEvent
     fired_at: float
-    state: dict
+    script: _Script
 
 
 class ScenarioRunner:
@@ -43,17 +159,28 @@ class ScenarioRunner:
         route: the dense route.
         events: events on it (empty for 1WN).
         rng: the route's generator for event details.
+        start_index: dense route index the ego starts at (0: the route's start).
+
+    Raises:
+        ValueError: an event's type has no handler (the message lists the valid types).
     """
 
-    def __init__(self, world: World, route: DenseRoute, events: list[ScenarioEvent], rng: np.random.Generator) -> None:
+    def __init__(self, world: World, route: DenseRoute, events: list[ScenarioEvent], rng: np.random.Generator,
+                 start_index: int = 0) -> None:
+        for ev in events:
+            if ev.type not in EVENT_HANDLERS:
+                raise ValueError(f"scenario event {ev.name or ev.type!r}: unknown event type {ev.type!r}; "
+                                 f"valid types: {', '.join(EVENT_HANDLERS)}")
         self.world = world
         self.route = route
         self.pending = sorted(events, key=lambda e: e.trigger)
         self.active: list[_Active] = []
         self.fired: list[tuple[float, str]] = []  # (time, type) for logs and tests
+        self.activations: list[Activation] = []
         self.rng = rng
-        self._index = 0
+        self._index = int(start_index)
 
+    # ------------------------------------------------------------------ stepping
     def tick(self, time: float) -> None:
         """Advance: fire events whose trigger the ego reached, then step running scripts."""
         w, r = self.world, self.route
@@ -62,34 +189,63 @@ class ScenarioRunner:
         self._index += int(np.argmin(np.linalg.norm(r.points[self._index:hi] - pos, axis=1)))
         while self.pending and self._index >= self.pending[0].trigger - int(TRIGGER_DISTANCE):
             ev = self.pending.pop(0)
-            state = self._fire(ev, time)
+            script = EVENT_HANDLERS[ev.type](self, ev, time)
             self.fired.append((time, ev.type))
-            if state is not None:
-                self.active.append(_Active(ev, time, state))
+            if script is not None:
+                self.active.append(_Active(ev, time, script))
         for a in list(self.active):
-            if not self._run(a, time):
+            was = a.script.activated
+            alive = a.script.run(self, time)
+            if a.script.activated and not was:
+                self.activations.append(Activation(time, a.event.type, a.event.name, a.event.trigger, self._index,
+                                                   float(w.ego.state.speed), a.script.keys(self)))
+            if not alive:
                 self.active.remove(a)
 
+    # ------------------------------------------------------------------ ego timing
+    @property
+    def ego_index(self) -> int:
+        """Dense route index nearest the ego (updated by :meth:`tick`)."""
+        return self._index
+
+    def ego_front_distance(self, k: int) -> float:
+        """Route distance from the ego's front bumper to route point ``k`` [m] (negative once past)."""
+        r = self.route
+        return float(r.cum[k] - r.cum[self._index]) - 0.5 * self.world.ego_params.length
+
+    def ego_centre_distance(self, k: int) -> float:
+        """Route distance from the ego's centre to route point ``k`` [m]."""
+        r = self.route
+        return float(r.cum[k] - r.cum[self._index])
+
+    def ego_speed(self) -> float:
+        """[m/s]"""
+        return float(self.world.ego.state.speed)
+
+    def ego_moving(self) -> bool:
+        """The ego is fast enough for actors to time themselves on it."""
+        return self.ego_speed() >= SYNC_MIN_SPEED
+
     # ------------------------------------------------------------------ geometry helpers
-    def _ahead(self, k: int, metres: float) -> int:
+    def ahead(self, k: int, metres: float) -> int:
+        """Route index ``metres`` further along the route than ``k``."""
         r = self.route
         target = r.cum[min(k, len(r) - 1)] + metres
         return int(min(np.searchsorted(r.cum, target), len(r) - 1))
 
-    def _frame(self, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def frame(self, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(route point, forward unit vector, right unit vector) at route index ``k`` (world frame, y south)."""
         r = self.route
         p = r.points[k]
         h = r.yaw[k]
-        fwd = np.array([math.cos(h), math.sin(h)])
-        right = np.array([-math.sin(h), math.cos(h)])
-        return p, fwd, right
+        return p, np.array([math.cos(h), math.sin(h)]), np.array([-math.sin(h), math.cos(h)])
 
-    def _next_junction(self, k: int) -> int | None:
-        r = self.route
-        ahead = np.flatnonzero(r.junction[k:] >= 0)
+    def next_junction(self, k: int) -> int | None:
+        """Route index of the first junction point at or after ``k`` (None: no junction ahead)."""
+        ahead = np.flatnonzero(self.route.junction[k:] >= 0)
         return int(k + ahead[0]) if ahead.size else None
 
-    def _road_half_width(self, k: int) -> float:
+    def right_edge(self, k: int) -> float:
         """Distance from the route point to the right road edge [m]."""
         L = self.world.town.lanes
         lane = int(self.route.lanes[k])
@@ -100,254 +256,490 @@ class ScenarioRunner:
             right = L.right[right]
         return 0.5 * L.width[lane] + extra
 
-    # ------------------------------------------------------------------ events
-    def _fire(self, ev: ScenarioEvent, time: float) -> dict | None:
-        handler = getattr(self, "_fire_" + ev.type.lower(), None)
-        if handler is None:
-            return None
-        return handler(ev, time)
+    def left_edge(self, k: int) -> float:
+        """Distance from the route point to the left road edge [m], over every lane to the left
+        (same-direction and oncoming), found by probing for lane centres."""
+        L = self.world.town.lanes
+        p, _, right = self.frame(k)
+        lane = int(self.route.lanes[k])
+        x = 0.5 * float(L.width[lane])
+        for _ in range(8):
+            probe = p - right * (x + 0.5 * float(L.width[lane]))
+            near = self.world.town.lanes.project_per_lane(probe, 0.8)
+            if not near:
+                break
+            x += float(L.width[near[0][0]])
+        return x
 
-    def _run(self, a: _Active, time: float) -> bool:
-        handler = getattr(self, "_run_" + a.event.type.lower(), None)
-        return bool(handler(a, time)) if handler is not None else False
-
-    def _spawn_on_route(self, k: int, kind: Kind, speed: float) -> int | None:
-        """An NPC on the route's lane at route index k, following the route's lanes."""
+    def spawn_on_route(self, k: int, kind: Kind, speed: float) -> int:
+        """An NPC on the route's lane at route index ``k``, following the route's lanes."""
         r = self.route
         veh = self.world.traffic.vehicles
         lane, s = int(r.lanes[k]), float(r.s[k])
+        self._clear_lane(lane, s - 8.0, s + 8.0)
         slot = veh.spawn(lane, s, kind, speed=speed)
-        later = [int(x) for x in r.lanes[k:]]
-        path = []
-        for x in later:
-            if x != lane and (not path or path[-1] != x):
+        path, cur = [], lane
+        for x in (int(v) for v in r.lanes[k:]):
+            if x != cur and x in self.world.town.lanes.successors[cur]:
                 path.append(x)
-        # only a successor chain (lane changes in the route are skipped by the NPC)
-        chain, cur = [], lane
-        for x in path:
-            if x in self.world.town.lanes.successors[cur]:
-                chain.append(x)
                 cur = x
-        if chain:
-            veh.set_path(slot, chain)
+        if path:
+            veh.set_path(slot, path)
         return slot
 
-    # S2: a leading vehicle brakes hard
-    def _fire_s2(self, ev: ScenarioEvent, time: float) -> dict | None:
-        k = self._ahead(ev.trigger, float(ev.params.get("distance", 25.0)))
-        slot = self._spawn_on_route(k, Kind.CAR, 5.0)
-        return {"slot": slot, "uid": int(self.world.traffic.vehicles.uid[slot]), "phase": 0}
-
-    def _run_s2(self, a: _Active, time: float) -> bool:
+    def _clear_lane(self, lane: int, s0: float, s1: float) -> None:
+        """Remove NPCs on ``lane`` between arc lengths ``s0`` and ``s1`` [m] (room for a scripted actor)."""
         veh = self.world.traffic.vehicles
-        slot, st = a.state["slot"], a.state
-        if not veh.alive[slot] or veh.uid[slot] != st["uid"]:
+        idx = veh.active
+        gone = idx[(veh.lane[idx] == lane) & (veh.s[idx] > s0) & (veh.s[idx] < s1)]
+        if gone.size:
+            veh.retire(gone)
+
+    def out_of_view(self, xy: np.ndarray) -> bool:
+        """``xy`` [m] is behind the ego or far from it."""
+        ego = self.world.ego.state
+        rel = np.asarray(xy) - ego.position
+        return bool(rel @ ego.forward < -OUT_OF_VIEW_BEHIND or np.hypot(*rel) > OUT_OF_VIEW_DISTANCE)
+
+
+# ====================================================================== S2
+@dataclass
+class _LeadBrakes(_Script):
+    slot: int
+    uid: int
+    fired_at: float
+    braked_at: float = math.inf
+
+    def keys(self, runner: ScenarioRunner) -> frozenset[ActorKey]:
+        return frozenset({(int(CollisionClass.VEHICLE), self.uid)})
+
+    def run(self, runner: ScenarioRunner, time: float) -> bool:
+        veh = runner.world.traffic.vehicles
+        i = self.slot
+        if not veh.alive[i] or veh.uid[i] != self.uid:
             return False
-        if st["phase"] == 0 and time - a.fired_at > 3.0:
-            veh.forced_decel[slot] = 7.0
-            veh.forced_until[slot] = time + 4.0
-            st["phase"] = 1
-        return time - a.fired_at < 20.0
-
-    # S3: a pedestrian dashes out from behind a parked van
-    def _fire_s3(self, ev: ScenarioEvent, time: float) -> dict | None:
-        k = self._ahead(ev.trigger, 22.0)
-        p, fwd, right = self._frame(k)
-        edge = self._road_half_width(k)
-        van_c = p + right * (edge + 0.9) - fwd * 2.0
-        self.world.props.append(Prop(van_c, 5.2, 2.0, 2.3, math.atan2(fwd[1], fwd[0]), CollisionClass.VEHICLE,
-                                     "van", Tag.VEHICLE, (200, 200, 205)))
-        start = p + right * (edge + 1.4) + fwd * 1.5
-        ped = self.world.traffic.pedestrians
-        slot = ped.spawn(0, 0.0)
-        ped.state[slot] = PedState.FREE
-        ped.x[slot], ped.y[slot] = start
-        ped.yaw[slot] = math.atan2(-right[1], -right[0])
-        ped.vx[slot] = ped.vy[slot] = 0.0
-        return {"slot": slot, "uid": int(ped.uid[slot]), "dir": -right, "go": False, "end": p - right * (edge + 1.5),
-                "point": p}
-
-    def _run_s3(self, a: _Active, time: float) -> bool:
-        return self._run_walker(a, time, speed=2.5, start_distance=12.0)
-
-    def _run_walker(self, a: _Active, time: float, speed: float, start_distance: float) -> bool:
-        ped = self.world.traffic.pedestrians
-        st = a.state
-        slot = st["slot"]
-        if not ped.alive[slot] or ped.uid[slot] != st["uid"]:
-            return False
-        if not st["go"]:
-            if np.linalg.norm(self.world.ego.state.position - st["point"]) < start_distance or time - a.fired_at > 20.0:
-                st["go"] = True
+        if not self.activated:
+            ego_v = runner.ego_speed()
+            veh.scripted_speed[i] = max(S2_MIN_SPEED, S2_SPEED_RATIO * ego_v)
+            gap = _bumper_gap(runner, i)
+            if runner.ego_moving() and gap <= S2_BRAKE_HEADWAY * ego_v:
+                self.activated = True
+                self.braked_at = time
+                veh.scripted_speed[i] = np.nan  # IDM again, under the forced braking
+                veh.forced_decel[i] = S2_DECEL
+                veh.forced_until[i] = time + S2_HOLD
+            elif time - self.fired_at > GIVE_UP:
+                veh.scripted_speed[i] = np.nan
+                return False
             return True
-        d = st["dir"] * speed
-        ped.vx[slot], ped.vy[slot] = d
-        ped.x[slot] += d[0] * 0.05
-        ped.y[slot] += d[1] * 0.05
-        if float(np.dot(np.array([ped.x[slot], ped.y[slot]]) - st["end"], st["dir"])) > 0:
-            ped.retire(np.array([slot]))
+        return time < self.braked_at + S2_HOLD  # then drives on as ordinary traffic, holding its lane
+
+
+def _bumper_gap(runner: ScenarioRunner, slot: int) -> float:
+    """Distance between the ego's front and vehicle ``slot``'s rear, along the ego's heading [m]."""
+    veh = runner.world.traffic.vehicles
+    ego = runner.world.ego.state
+    rel = np.array([veh.x[slot], veh.y[slot]]) - ego.position
+    return float(rel @ ego.forward) - 0.5 * runner.world.ego_params.length - 0.5 * float(veh.length[slot])
+
+
+def _fire_s2(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    k = runner.ahead(ev.trigger, float(ev.params.get("distance", S2_DISTANCE)))
+    speed = max(S2_MIN_SPEED, S2_SPEED_RATIO * runner.ego_speed())
+    slot = runner.spawn_on_route(k, Kind.CAR, speed)
+    veh = runner.world.traffic.vehicles
+    veh.hold_lane[slot] = True
+    veh.scripted_speed[slot] = speed
+    return _LeadBrakes(slot, int(veh.uid[slot]), time)
+
+
+# ====================================================================== S3, Jaywalker, S4
+@dataclass
+class _Crosser(_Script):
+    """A walker (pedestrian slot) or a cyclist (free-pose vehicle slot) crossing the road.
+
+    It waits at ``start`` until the ego's arrival at the crossing point ``k_cross`` leaves it
+    just the time to reach the ego's path, then moves along ``direction`` at ``speed`` over
+    ``d_path`` (to the ego's path) plus ``d_far`` (to the far kerb), stands, and is removed
+    once out of the ego's view.
+    """
+
+    cyclist: bool
+    slot: int
+    uid: int
+    start: np.ndarray
+    direction: np.ndarray
+    speed: float
+    k_cross: int
+    d_path: float
+    d_far: float
+    fired_at: float
+    walked: float = 0.0
+    crossed_at: float = math.inf
+    prop: int = -1  # occluder prop index (S3), part of the event's actors
+
+    def keys(self, runner: ScenarioRunner) -> frozenset[ActorKey]:
+        cls = CollisionClass.VEHICLE if self.cyclist else CollisionClass.PEDESTRIAN
+        out = {(int(cls), self.uid)}
+        if self.prop >= 0:
+            out.add((int(runner.world.props[self.prop].cls), PROP_ID_BASE + self.prop))
+        return frozenset(out)
+
+    def _alive(self, runner: ScenarioRunner) -> bool:
+        pool = runner.world.traffic.vehicles if self.cyclist else runner.world.traffic.pedestrians
+        return bool(pool.alive[self.slot] and pool.uid[self.slot] == self.uid)
+
+    def _place(self, runner: ScenarioRunner, xy: np.ndarray, v: float) -> None:
+        yaw = math.atan2(self.direction[1], self.direction[0])
+        if self.cyclist:
+            runner.world.traffic.vehicles.set_free_pose(self.slot, xy, yaw, v)
+        else:
+            ped = runner.world.traffic.pedestrians
+            ped.x[self.slot], ped.y[self.slot] = float(xy[0]), float(xy[1])
+            ped.yaw[self.slot] = yaw
+            ped.vx[self.slot], ped.vy[self.slot] = self.direction * v
+
+    def _retire(self, runner: ScenarioRunner) -> None:
+        pool = runner.world.traffic.vehicles if self.cyclist else runner.world.traffic.pedestrians
+        pool.retire(np.array([self.slot]))
+
+    def run(self, runner: ScenarioRunner, time: float) -> bool:
+        if not self._alive(runner):
             return False
-        return time - a.fired_at < 60.0
-
-    # Jaywalker: crosses mid-block, away from crosswalks
-    def _fire_jaywalker(self, ev: ScenarioEvent, time: float) -> dict | None:
-        k = self._ahead(ev.trigger, 28.0)
-        p, fwd, right = self._frame(k)
-        edge = self._road_half_width(k)
-        ped = self.world.traffic.pedestrians
-        slot = ped.spawn(0, 0.0)
-        ped.state[slot] = PedState.FREE
-        start = p + right * (edge + 1.5)
-        ped.x[slot], ped.y[slot] = start
-        ped.yaw[slot] = math.atan2(-right[1], -right[0])
-        far = self._road_half_width(k) + 2 * 3.5 + 1.5
-        return {"slot": slot, "uid": int(ped.uid[slot]), "dir": -right, "go": False, "end": p - right * far, "point": p}
-
-    def _run_jaywalker(self, a: _Active, time: float) -> bool:
-        return self._run_walker(a, time, speed=1.3, start_distance=24.0)
-
-    # S5: a broken-down vehicle stands in the lane, then drives off
-    def _fire_s5(self, ev: ScenarioEvent, time: float) -> dict | None:
-        k = self._ahead(ev.trigger, 35.0)
-        slot = self._spawn_on_route(k, Kind.VAN, 0.0)
-        veh = self.world.traffic.vehicles
-        veh.frozen_until[slot] = time + float(ev.params.get("duration", 25.0))
-        return None
-
-    # S6: a barrier intrudes into the lane from the right edge
-    def _fire_s6(self, ev: ScenarioEvent, time: float) -> dict | None:
-        k = self._ahead(ev.trigger, 30.0)
-        p, fwd, right = self._frame(k)
-        lane = int(self.route.lanes[k])
-        w_lane = self.world.town.lanes.width[lane]
-        intrusion = 0.25
-        width = 1.0
-        c = p + right * (0.5 * w_lane - intrusion + 0.5 * width)
-        self.world.props.append(Prop(c, 3.0, width, 1.0, math.atan2(fwd[1], fwd[0]), CollisionClass.LAYOUT,
-                                     "barrier", Tag.STATIC, (230, 120, 20)))
-        return None
-
-    # S4: a cyclist crosses after the ego's turn
-    def _fire_s4(self, ev: ScenarioEvent, time: float) -> dict | None:
-        j = self._next_junction(ev.trigger)
-        if j is None:
-            return None
-        exit_k = j
-        while exit_k < len(self.route) - 1 and self.route.junction[exit_k] >= 0:
-            exit_k += 1
-        k = self._ahead(exit_k, 14.0)
-        p, fwd, right = self._frame(k)
-        edge = self._road_half_width(k)
-        start = p + right * (edge + 1.0)
-        prop = Prop(start, 1.8, 0.7, 1.75, math.atan2(-right[1], -right[0]), CollisionClass.VEHICLE, "cyclist",
-                    Tag.VEHICLE, (30, 150, 230))
-        self.world.props.append(prop)
-        return {"prop": prop, "dir": -right, "point": p, "go": False, "end": p - right * (edge + 8.0)}
-
-    def _run_s4(self, a: _Active, time: float) -> bool:
-        st = a.state
-        prop: Prop = st["prop"]
-        if not st["go"]:
-            if np.linalg.norm(self.world.ego.state.position - st["point"]) < 16.0 or time - a.fired_at > 40.0:
-                st["go"] = True
-                prop.velocity = st["dir"] * 3.5
-                prop.moving = True
+        if not self.activated:
+            t_to_path = self.d_path / self.speed
+            eta = runner.ego_front_distance(self.k_cross) / max(runner.ego_speed(), 1e-6)
+            if runner.ego_moving() and 0.0 < eta <= t_to_path - SYNC_LAG:
+                self.activated = True
+            elif time - self.fired_at > GIVE_UP or runner.ego_front_distance(self.k_cross) < 0.0:
+                self._retire(runner)
+                return False
+            else:
+                self._place(runner, self.start, 0.0)
+                return True
+        total = self.d_path + self.d_far + KERB_MARGIN
+        if self.walked < total:
+            self.walked = min(total, self.walked + self.speed * DT)
+            self._place(runner, self.start + self.direction * self.walked, self.speed)
+            if self.walked >= total:
+                self.crossed_at = time
             return True
-        if float(np.dot(prop.center - st["end"], st["dir"])) > 0:
-            prop.moving = False
-            if prop in self.world.props:
-                self.world.props.remove(prop)
+        here = self.start + self.direction * self.walked
+        self._place(runner, here, 0.0)
+        if runner.out_of_view(here) or time - self.crossed_at > CROSSER_LINGER:
+            self._retire(runner)
             return False
         return True
 
-    # junction helpers for S7, S8, S9 and DoubleGreen
-    def _junction_context(self, trigger: int) -> tuple[int, int, int] | None:
-        """(junction id, ego approach index, route index of the connector) of the next signalised junction."""
-        j_k = self._next_junction(trigger)
-        if j_k is None or j_k == 0:
-            return None
-        w = self.world
-        jid = int(self.route.junction[j_k])
-        junction = w.town.graph.junctions[jid]
-        if junction.kind != SIGNAL:
-            return None
-        in_lane = int(self.route.lanes[j_k - 1])
-        approaches = w.traffic.lights.approaches_of(jid)
-        ego_app = next((a for a, lanes in enumerate(approaches) if in_lane in lanes), None)
-        if ego_app is None:
-            return None
-        return jid, ego_app, j_k
 
-    def _conflicting(self, jid: int, ego_connector: int, approach_filter) -> tuple[int, int, int] | None:
-        """(approach index, in-lane, connector) of a movement that crosses the ego's connector."""
-        w = self.world
-        junction = w.town.graph.junctions[jid]
-        approaches = w.traffic.lights.approaches_of(jid)
-        options = []
-        for c in sorted(junction.conflicts.get(ego_connector, ())):
-            in_lane = w.town.lanes.predecessors[c][0]
-            app = next((a for a, lanes in enumerate(approaches) if in_lane in lanes), None)
-            if app is not None and approach_filter(c, app):
-                options.append((app, in_lane, c))
-        if not options:
-            return None
-        return options[int(self.rng.integers(len(options)))]
+def _walker(runner: ScenarioRunner, start: np.ndarray, direction: np.ndarray) -> tuple[int, int]:
+    ped = runner.world.traffic.pedestrians
+    slot = ped.spawn(0, 0.0)
+    ped.state[slot] = PedState.FREE
+    ped.x[slot], ped.y[slot] = float(start[0]), float(start[1])
+    ped.yaw[slot] = math.atan2(direction[1], direction[0])
+    ped.vx[slot] = ped.vy[slot] = 0.0
+    return slot, int(ped.uid[slot])
 
-    def _spawn_before_line(self, in_lane: int, connector: int, distance: float, speed: float) -> int:
-        veh = self.world.traffic.vehicles
-        L = self.world.town.lanes
-        s = max(L.length[in_lane] - distance, 1.0)
-        slot = veh.spawn(in_lane, s, Kind.CAR, speed=speed)
-        nxt = L.successors[connector]
-        veh.set_path(slot, [connector] + ([nxt[0]] if nxt else []))
-        return slot
 
-    def _fire_s7(self, ev: ScenarioEvent, time: float) -> dict | None:
-        ctx = self._junction_context(ev.trigger)
-        if ctx is None:
-            return None
-        jid, ego_app, j_k = ctx
-        conn = int(self.route.lanes[j_k])
-        pick = self._conflicting(jid, conn,
-                                 lambda c, app: app != ego_app and self.world.town.lanes.movement[c] == "straight")
-        if pick is None:
-            return None
-        _, in_lane, c = pick
-        slot = self._spawn_before_line(in_lane, c, 45.0, 8.0)
-        veh = self.world.traffic.vehicles
-        veh.ignore_rules[slot] = True
+def _crossing(runner: ScenarioRunner, k: int, start_offset: float) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """(start, direction, distance to the ego's path, distance from it to the far road edge) of a
+    crossing from the right kerb at route index ``k`` [m]."""
+    p, _fwd, right = runner.frame(k)
+    d_path = runner.right_edge(k) + start_offset
+    return p + right * d_path, -right, d_path, runner.left_edge(k)
+
+
+def _fire_s3(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    k = runner.ahead(ev.trigger, S3_DISTANCE)
+    p, fwd, right = runner.frame(k)
+    edge = runner.right_edge(k)
+    van_c = p + right * (edge + 0.9) - fwd * 2.0
+    runner.world.props.append(Prop(van_c, 5.2, 2.0, 2.3, math.atan2(fwd[1], fwd[0]), CollisionClass.VEHICLE,
+                                   "van", Tag.VEHICLE, (200, 200, 205)))
+    k_cross = runner.ahead(k, 1.5)
+    start, direction, d_path, d_far = _crossing(runner, k_cross, 1.4)
+    slot, uid = _walker(runner, start, direction)
+    return _Crosser(False, slot, uid, start, direction, WALKER_SPEED, k_cross, d_path, d_far, time,
+                    prop=len(runner.world.props) - 1)
+
+
+def _fire_jaywalker(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    k = runner.ahead(ev.trigger, JAYWALKER_DISTANCE)
+    start, direction, d_path, d_far = _crossing(runner, k, 1.5)
+    slot, uid = _walker(runner, start, direction)
+    return _Crosser(False, slot, uid, start, direction, JAYWALKER_SPEED, k, d_path, d_far, time)
+
+
+def _fire_s4(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    j = runner.next_junction(ev.trigger)
+    if j is None:
         return None
+    r = runner.route
+    exit_k = j
+    while exit_k < len(r) - 1 and r.junction[exit_k] >= 0:
+        exit_k += 1
+    k = runner.ahead(exit_k, S4_AFTER_EXIT)
+    start, direction, d_path, d_far = _crossing(runner, k, S4_START_OFFSET)
+    veh = runner.world.traffic.vehicles
+    slot = veh.spawn(int(r.lanes[k]), float(r.s[k]), Kind.CYCLIST, speed=0.0)
+    veh.free_pose[slot] = True
+    veh.hold_lane[slot] = True
+    veh.ignore_rules[slot] = True
+    veh.set_free_pose(slot, start, math.atan2(direction[1], direction[0]), 0.0)
+    return _Crosser(True, slot, int(veh.uid[slot]), start, direction, CYCLIST_SPEED, k, d_path, d_far, time)
 
-    def _fire_s8(self, ev: ScenarioEvent, time: float) -> dict | None:
-        return self._oncoming(ev, time, want="left")
 
-    def _fire_s9(self, ev: ScenarioEvent, time: float) -> dict | None:
-        return self._oncoming(ev, time, want="right")
+# ====================================================================== S5, S6
+@dataclass
+class _Static(_Script):
+    """A standing obstacle: activates when the ego is :data:`STATIC_ACTIVATION_ETA` away."""
 
-    def _oncoming(self, ev: ScenarioEvent, time: float, want: str) -> dict | None:
-        ctx = self._junction_context(ev.trigger)
-        if ctx is None:
-            return None
-        jid, ego_app, j_k = ctx
-        conn = int(self.route.lanes[j_k])
-        pick = self._conflicting(jid, conn, lambda c, app: app != ego_app)
-        if pick is None:
-            return None
-        app, in_lane, c = pick
-        self.world.traffic.lights.double_green(jid, ego_app, app, time, 14.0)
-        self._spawn_before_line(in_lane, c, 40.0, 7.0)
+    k: int
+    key: ActorKey
+    fired_at: float
+    until: float
+
+    def keys(self, runner: ScenarioRunner) -> frozenset[ActorKey]:
+        return frozenset({self.key})
+
+    def run(self, runner: ScenarioRunner, time: float) -> bool:
+        if not self.activated:
+            d = runner.ego_front_distance(self.k)
+            if runner.ego_moving() and d <= STATIC_ACTIVATION_ETA * runner.ego_speed():
+                self.activated = True
+        return time < self.until and not (self.activated and runner.ego_front_distance(self.k) < -10.0)
+
+
+def _fire_s5(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    k = runner.ahead(ev.trigger, S5_DISTANCE)
+    slot = runner.spawn_on_route(k, Kind.VAN, 0.0)
+    veh = runner.world.traffic.vehicles
+    duration = float(ev.params.get("duration", S5_DURATION))
+    veh.frozen_until[slot] = time + duration
+    veh.hold_lane[slot] = True
+    k_rear = max(k - int(round(0.5 * float(veh.length[slot]))), 0)
+    return _Static(k_rear, (int(CollisionClass.VEHICLE), int(veh.uid[slot])), time, time + duration)
+
+
+def _fire_s6(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    k = runner.ahead(ev.trigger, S6_DISTANCE)
+    p, fwd, right = runner.frame(k)
+    lane = int(runner.route.lanes[k])
+    w_lane = runner.world.town.lanes.width[lane]
+    width = 1.0
+    c = p + right * (0.5 * w_lane - S6_INTRUSION + 0.5 * width)
+    runner.world.props.append(Prop(c, 3.0, width, 1.0, math.atan2(fwd[1], fwd[0]), CollisionClass.LAYOUT,
+                                   "barrier", Tag.STATIC, (230, 120, 20)))
+    key = (int(CollisionClass.LAYOUT), PROP_ID_BASE + len(runner.world.props) - 1)
+    return _Static(runner.ahead(k, -1.5), key, time, time + GIVE_UP)
+
+
+# ====================================================================== S7, S8, S9, DoubleGreen
+@dataclass
+class _JunctionActor(_Script):
+    """A car on a conflicting approach, synchronised to meet the ego at the paths' crossing.
+
+    Placed when the ego is :data:`JUNCTION_SPAWN_ETA` from the conflict point (route index
+    ``k_conflict``), it adjusts its speed so its centre reaches the conflict point (arc
+    ``d_conflict`` along in-lane + connector) when the ego's centre does, and fixes that
+    speed (activates) at :data:`JUNCTION_COMMIT_ETA`.
+    """
+
+    in_lane: int
+    connector: int
+    d_conflict: float  # from the in-lane's start to the conflict point along its path [m]
+    k_conflict: int
+    preferred: float
+    fired_at: float
+    slot: int = -1
+    uid: int = -1
+
+    def keys(self, runner: ScenarioRunner) -> frozenset[ActorKey]:
+        return frozenset({(int(CollisionClass.VEHICLE), self.uid)})
+
+    def _eta(self, runner: ScenarioRunner) -> float:
+        if not runner.ego_moving():
+            return math.inf
+        d = runner.ego_centre_distance(self.k_conflict)
+        return d / runner.ego_speed() if d > 0 else -1.0
+
+    def _remaining(self, runner: ScenarioRunner) -> float:
+        """The actor's path distance to the conflict point [m]."""
+        veh = runner.world.traffic.vehicles
+        L = runner.world.town.lanes
+        lane, s = int(veh.lane[self.slot]), float(veh.s[self.slot])
+        if lane == self.in_lane:
+            return self.d_conflict - s
+        if lane == self.connector:
+            return self.d_conflict - float(L.length[self.in_lane]) - s
+        return -math.inf  # beyond the connector
+
+    def run(self, runner: ScenarioRunner, time: float) -> bool:
+        veh = runner.world.traffic.vehicles
+        L = runner.world.town.lanes
+        if self.slot < 0:
+            eta = self._eta(runner)
+            if eta < 0 or time - self.fired_at > GIVE_UP:
+                return False
+            if eta > JUNCTION_SPAWN_ETA:
+                return True
+            d = float(np.clip(self.preferred * eta, 0.0, self.d_conflict - 1.0))
+            s = self.d_conflict - d
+            speed = float(np.clip(d / eta, JUNCTION_MIN_SPEED, JUNCTION_MAX_SPEED))
+            runner._clear_lane(self.in_lane, s - 8.0, float(L.length[self.in_lane]) + 1.0)
+            self.slot = veh.spawn(self.in_lane, s, Kind.CAR, speed=speed)
+            self.uid = int(veh.uid[self.slot])
+            nxt = L.successors[self.connector]
+            veh.set_path(self.slot, [self.connector] + ([nxt[0]] if nxt else []))
+            veh.ignore_rules[self.slot] = True  # it neither yields nor stops for its light
+            veh.hold_lane[self.slot] = True
+            veh.scripted_speed[self.slot] = speed
+            return True
+        if not veh.alive[self.slot] or veh.uid[self.slot] != self.uid:
+            return False
+        rem = self._remaining(runner)
+        if not self.activated:
+            eta = self._eta(runner)
+            if 0.0 < eta <= JUNCTION_COMMIT_ETA and rem > 0:
+                self.activated = True
+            elif rem > 0 and math.isfinite(eta) and eta > 0:
+                veh.scripted_speed[self.slot] = float(np.clip(rem / eta, JUNCTION_MIN_SPEED, JUNCTION_MAX_SPEED))
+            elif time - self.fired_at > GIVE_UP:
+                veh.scripted_speed[self.slot] = np.nan
+                veh.ignore_rules[self.slot] = False
+                return False
+        if rem < -JUNCTION_RELEASE or time - self.fired_at > GIVE_UP + JUNCTION_TIMEOUT:
+            veh.scripted_speed[self.slot] = np.nan  # ordinary traffic from here on
+            veh.ignore_rules[self.slot] = False
+            veh.hold_lane[self.slot] = False
+            return False
+        return True
+
+
+def _junction_context(runner: ScenarioRunner, trigger: int) -> tuple[int, int, int] | None:
+    """(junction id, ego approach index, route index of the connector's first point) of the next
+    signalised junction."""
+    j_k = runner.next_junction(trigger)
+    if j_k is None or j_k == 0:
         return None
-
-    def _fire_doublegreen(self, ev: ScenarioEvent, time: float) -> dict | None:
-        ctx = self._junction_context(ev.trigger)
-        if ctx is None:
-            return None
-        jid, ego_app, j_k = ctx
-        n = len(self.world.traffic.lights.approaches_of(jid))
-        others = [a for a in range(n) if a != ego_app]
-        other = others[int(self.rng.integers(len(others)))]
-        self.world.traffic.lights.double_green(jid, ego_app, other, time, 12.0)
+    w = runner.world
+    jid = int(runner.route.junction[j_k])
+    if w.town.graph.junctions[jid].kind != SIGNAL:
         return None
+    in_lane = int(runner.route.lanes[j_k - 1])
+    ego_app = next((a for a, lanes in enumerate(w.traffic.lights.approaches_of(jid)) if in_lane in lanes), None)
+    if ego_app is None:
+        return None
+    return jid, ego_app, j_k
+
+
+def _lane_heading(runner: ScenarioRunner, lane: int) -> np.ndarray:
+    poly = runner.world.town.lanes.polyline(lane)
+    d = poly[-1] - poly[max(len(poly) - 3, 0)]
+    return d / max(float(np.linalg.norm(d)), 1e-9)
+
+
+def _movements(runner: ScenarioRunner, jid: int, ego_app: int, ego_connector: int) -> list[tuple[int, int, int, str]]:
+    """(approach, in-lane, connector, relation) of the connectors crossing or merging with the ego's;
+    relation is 'oncoming', 'crossing' (perpendicular approach) or 'same'."""
+    w = runner.world
+    L = w.town.lanes
+    approaches = w.traffic.lights.approaches_of(jid)
+    ego_in = L.predecessors[ego_connector][0]
+    h_ego = _lane_heading(runner, ego_in)
+    out = []
+    for c in sorted(w.town.graph.junctions[jid].conflicts.get(ego_connector, ())):
+        in_lane = L.predecessors[c][0]
+        app = next((a for a, lanes in enumerate(approaches) if in_lane in lanes), None)
+        if app is None or app == ego_app:
+            continue
+        dot = float(h_ego @ _lane_heading(runner, in_lane))
+        out.append((app, in_lane, c, "oncoming" if dot < -0.7 else "crossing" if abs(dot) < 0.5 else "same"))
+    return out
+
+
+def _conflict_point(runner: ScenarioRunner, j_k: int, in_lane: int, connector: int) -> tuple[int, float]:
+    """(ego route index, actor path distance from its in-lane's start [m]) where the two paths come closest."""
+    r = runner.route
+    L = runner.world.town.lanes
+    end = j_k
+    while end < len(r) - 1 and r.junction[end] >= 0:
+        end += 1
+    ks = np.arange(max(j_k - 2, 0), min(end + 4, len(r)))
+    poly = L.polyline(connector)
+    d = np.linalg.norm(r.points[ks][:, None, :] - poly[None, :, :], axis=2)
+    a, b = np.unravel_index(int(np.argmin(d)), d.shape)
+    arc = float(np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(poly, axis=0), axis=1))])[b])
+    return int(ks[a]), float(L.length[in_lane]) + arc
+
+
+def _fire_junction(runner: ScenarioRunner, ev: ScenarioEvent, time: float, prefer: tuple[str, ...],
+                   turn_filter: Callable[[int], bool], speed: float, red_runner: bool) -> _Script | None:
+    ctx = _junction_context(runner, ev.trigger)
+    if ctx is None:
+        return None
+    jid, ego_app, j_k = ctx
+    w = runner.world
+    conn = int(runner.route.lanes[j_k])
+    moves = _movements(runner, jid, ego_app, conn)
+    if not moves:
+        return None
+    for rel in prefer:  # the most fitting movement available, else any conflicting one
+        fit = [m for m in moves if m[3] == rel and turn_filter(m[2])]
+        if fit:
+            moves = fit
+            break
+    app, in_lane, c, _rel = moves[int(runner.rng.integers(len(moves)))]
+    lights = w.traffic.lights
+    if red_runner:  # the ego's approach green, the runner's left to its own phase
+        n = len(lights.approaches_of(jid))
+        others = [a for a in range(n) if a not in (ego_app, app)]
+        if others:
+            lights.double_green(jid, ego_app, others[int(runner.rng.integers(len(others)))], time, JUNCTION_GREEN)
+    else:
+        lights.double_green(jid, ego_app, app, time, JUNCTION_GREEN)
+    k_conflict, d_conflict = _conflict_point(runner, j_k, in_lane, c)
+    return _JunctionActor(in_lane, c, d_conflict, k_conflict, speed, time)
+
+
+def _fire_s7(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    L = runner.world.town.lanes
+    return _fire_junction(runner, ev, time, ("crossing",), lambda c: L.movement[c] == "straight", S7_SPEED, True)
+
+
+def _fire_s8(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    L = runner.world.town.lanes
+    return _fire_junction(runner, ev, time, ("oncoming", "crossing"), lambda c: L.movement[c] == "straight",
+                          TURN_TRAFFIC_SPEED, False)
+
+
+def _fire_s9(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    L = runner.world.town.lanes
+    return _fire_junction(runner, ev, time, ("crossing", "oncoming"), lambda c: L.movement[c] == "straight",
+                          TURN_TRAFFIC_SPEED, False)
+
+
+def _fire_doublegreen(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
+    return _fire_junction(runner, ev, time, ("crossing", "oncoming"), lambda c: True, TURN_TRAFFIC_SPEED, False)
+
+
+#: event type → the function that fires it (places its actors; returns its running script or None)
+EVENT_HANDLERS: dict[str, Callable[[ScenarioRunner, ScenarioEvent, float], _Script | None]] = {
+    "S2": _fire_s2,
+    "S3": _fire_s3,
+    "S4": _fire_s4,
+    "S5": _fire_s5,
+    "S6": _fire_s6,
+    "S7": _fire_s7,
+    "S8": _fire_s8,
+    "S9": _fire_s9,
+    "DoubleGreen": _fire_doublegreen,
+    "Jaywalker": _fire_jaywalker,
+}
+if set(EVENT_HANDLERS) != set(EVENT_TYPES):  # checked at import: a type without a handler fails loudly
+    raise ImportError(f"1WA event handlers {sorted(EVENT_HANDLERS)} do not match the event types "
+                      f"{sorted(EVENT_TYPES)} of letfuser_bench.envs.scenarios.base")
 
 
 def random_events(town: Town, route: DenseRoute, rng: np.random.Generator,
@@ -363,6 +755,4 @@ def random_events(town: Town, route: DenseRoute, rng: np.random.Generator,
         else:
             k = int(rng.integers(10, max(len(route) - 60, 11)))
             events.append(ScenarioEvent(str(rng.choice(MID_BLOCK_EVENTS)), k))
-    for e in events:
-        assert e.type in EVENT_TYPES
     return sorted(events, key=lambda e: e.trigger)

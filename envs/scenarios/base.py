@@ -3,7 +3,11 @@
 ``1WN`` is background traffic only. ``1WA`` adds scripted events placed at
 trigger points along the route (see :mod:`letfuser_bench.envs.scenarios.adversarial`). An
 event fires once, when the route point nearest the ego comes within
-:data:`TRIGGER_DISTANCE` of its trigger.
+:data:`TRIGGER_DISTANCE` of its trigger, and activates when its actor starts the
+hazardous action, timed on the ego so that keeping speed and route would collide.
+Every type of :data:`EVENT_TYPES` has a handler in
+:data:`letfuser_bench.envs.scenarios.adversarial.EVENT_HANDLERS` (checked at import); a
+route file naming another type is refused with the list of valid ones.
 """
 from __future__ import annotations
 
