@@ -547,7 +547,7 @@ class DrivingEnv(gym.Env):
         """The leaderboard ``input_data`` of the env's sensor suite for the current tick."""
         w = self.world
         boxes = w.boxes() if self.suite.camera_ids else None
-        data, frames = self.suite.read_with_frames(self.kinematics(), boxes, w.frame, self.lighting)
+        data, frames = self.suite.read_with_frames(self.kinematics(), boxes, w.frame, self.lighting, noise_seed=w.seed)
         self._last_frames = frames
         self._last_input = data
         return data

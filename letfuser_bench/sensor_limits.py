@@ -21,6 +21,15 @@ What is checked (message names the sensor and the field):
   rotation and field of view within its bounds), so a sensor the simulator would
   refuse is "invalid sensors" here and never a simulator crash.
 
+The sensors as the leaderboard sets them: on a track with ``overrides``
+(``"lb1"``: :data:`LEADERBOARD_1_0_SENSOR_OVERRIDES`) each validated copy
+gets the blueprint attributes the leaderboard-1.0 agent wrapper
+(``AgentWrapper.setup_sensors``) sets, replacing whatever the agent asked: the
+rgb lens, the lidar's range, rate, channels, field of view, attenuation and
+drop-off, and GNSS / IMU noise. The environment's sensors model every one of
+them (:mod:`letfuser_bench.envs.sensors.specs`). Other tracks keep the
+agent's attributes as given.
+
 Deviations from leaderboard 1.0, on purpose:
 
 * leaderboard 1.0 allows ``sensor.camera.rgb`` only (4 of them), plus radar
@@ -48,6 +57,8 @@ __all__ = [
     "CAMERA_TYPES",
     "ALLOWED_TYPES",
     "SENSOR_ICONS",
+    "LEADERBOARD_1_0_SENSOR_OVERRIDES",
+    "apply_sensor_overrides",
     "get_sensor_limits",
     "validate_sensors",
     "sensor_icons",
@@ -81,6 +92,49 @@ SENSOR_ICONS: dict[str, str] = {
 }
 """Type → the icon name the leaderboard writes in the results file's ``sensors`` list."""
 
+LEADERBOARD_1_0_SENSOR_OVERRIDES: dict[str, dict[str, float | int]] = {
+    "sensor.camera.rgb": {
+        "lens_circle_multiplier": 3.0,
+        "lens_circle_falloff": 3.0,
+        "chromatic_aberration_intensity": 0.5,
+        "chromatic_aberration_offset": 0.0,
+    },
+    "sensor.lidar.ray_cast": {
+        "range": 85.0,
+        "rotation_frequency": 10.0,
+        "channels": 64,
+        "upper_fov": 10.0,
+        "lower_fov": -30.0,
+        "points_per_second": 600000,
+        "atmosphere_attenuation_rate": 0.004,
+        "dropoff_general_rate": 0.45,
+        "dropoff_intensity_limit": 0.8,
+        "dropoff_zero_intensity": 0.4,
+    },
+    "sensor.other.gnss": {
+        "noise_alt_stddev": 0.000005,
+        "noise_lat_stddev": 0.000005,
+        "noise_lon_stddev": 0.000005,
+        "noise_alt_bias": 0.0,
+        "noise_lat_bias": 0.0,
+        "noise_lon_bias": 0.0,
+    },
+    "sensor.other.imu": {
+        "noise_accel_stddev_x": 0.001,
+        "noise_accel_stddev_y": 0.001,
+        "noise_accel_stddev_z": 0.015,
+        "noise_gyro_stddev_x": 0.001,
+        "noise_gyro_stddev_y": 0.001,
+        "noise_gyro_stddev_z": 0.001,
+    },
+}
+"""Sensor type → the blueprint attributes leaderboard 1.0 forces on it (source:
+carla-simulator/leaderboard, branch ``leaderboard-1.0``,
+``leaderboard/autoagents/agent_wrapper.py``, ``AgentWrapper.setup_sensors``;
+units: m, Hz, deg, points/s, 1/m; GNSS lat/lon noise in deg, alt in m; IMU
+accelerometer noise in m/s², gyroscope in rad/s). Depth and semantic cameras
+are not leaderboard-1.0 sensors and get nothing."""
+
 _MOUNT_POSITION = ("x", "y", "z")
 _MOUNT_ROTATION = ("roll", "pitch", "yaw")
 
@@ -102,14 +156,17 @@ class SensorLimits:
     )
     max_mount_radius_m: float = 3.0
     """Largest allowed distance [m] of a mount from the vehicle origin."""
+    overrides: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+    """Sensor type → attributes forced on every sensor of that type (the agent's values replaced)."""
 
 
 SENSOR_TRACKS: dict[str, SensorLimits] = {
-    "lb1": SensorLimits(name="lb1", max_cameras=4),
+    "lb1": SensorLimits(name="lb1", max_cameras=4, overrides=LEADERBOARD_1_0_SENSOR_OVERRIDES),
     "letfuser": SensorLimits(name="letfuser", max_cameras=6),
 }
-"""Named sensor tracks: ``"lb1"`` (leaderboard 1.0 limits) and ``"letfuser"``
-(6 cameras, for the LeTFuser 3 RGB + 3 depth rig)."""
+"""Named sensor tracks: ``"lb1"`` (leaderboard 1.0 limits and sensor settings) and
+``"letfuser"`` (6 cameras, for the LeTFuser 3 RGB + 3 depth rig; the agent's
+sensor attributes as given)."""
 
 DEFAULT_SENSOR_TRACK = "lb1"
 
@@ -150,8 +207,9 @@ def validate_sensors(
     """Check ``sensors`` against ``track``'s limits; return validated copies.
 
     The copies fill the optional mount fields the leaderboard does not need
-    (a speedometer's mount, a gnss's rotation) with 0.0 and keep every other
-    key as given. ``agent_track`` is the agent's ``track`` attribute
+    (a speedometer's mount, a gnss's rotation) with 0.0, take the track's
+    ``overrides`` (:func:`apply_sensor_overrides`) and keep every other key
+    as given. ``agent_track`` is the agent's ``track`` attribute
     (``letfuser_bench.agents.base.Track``); anything but ``SENSORS`` is rejected, as this
     benchmark has no MAP track. Raises :class:`InvalidSensorsError`.
     """
@@ -222,7 +280,7 @@ def validate_sensors(
             counts.setdefault("camera", []).append(sid)
         else:
             counts.setdefault(stype, []).append(sid)
-        validated.append(copy)
+        validated.append(apply_sensor_overrides(copy, limits))
 
     cameras = counts.get("camera", [])
     if len(cameras) > limits.max_cameras:
@@ -242,6 +300,12 @@ def validate_sensors(
             )
     _check_renderable(validated)
     return validated
+
+
+def apply_sensor_overrides(sensor: Mapping[str, Any], track: str | SensorLimits) -> dict[str, Any]:
+    """A copy of ``sensor`` with ``track``'s forced attributes for its type (as the leaderboard's wrapper)."""
+    limits = get_sensor_limits(track)
+    return {**sensor, **limits.overrides.get(str(sensor.get("type")), {})}
 
 
 def _check_renderable(sensors: Sequence[Mapping[str, Any]]) -> None:

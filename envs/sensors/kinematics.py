@@ -1,5 +1,9 @@
 """Ego state and the non-visual sensors: GNSS, IMU, speedometer (pure functions).
 
+The readers are noise-free; :func:`add_gnss_noise` and :func:`add_imu_noise`
+add CARLA's sensor noise (normal, plus bias) from a generator the caller keys
+per tick (:mod:`letfuser_bench.envs.sensors.noise`).
+
 Conventions (CARLA): world x east, y south, z up (left-handed); yaw [rad]
 positive from +x towards +y (clockwise seen from above); vehicle frame x
 forward, y right, z up.
@@ -23,6 +27,8 @@ __all__ = [
     "read_gnss",
     "read_imu",
     "read_speedometer",
+    "add_gnss_noise",
+    "add_imu_noise",
 ]
 
 EARTH_RADIUS_M: float = 6378137.0
@@ -135,6 +141,33 @@ def read_imu(ego: EgoKinematics, mount: Mount = _ORIGIN_MOUNT) -> np.ndarray:
     fwd = r_wv @ r_vs[:, 0]
     compass = compass_from_yaw(math.atan2(fwd[1], fwd[0])) if abs(fwd[0]) + abs(fwd[1]) > 1e-12 else 0.0
     return np.array([acc[0], acc[1], acc[2], gyro[0], gyro[1], gyro[2], compass], np.float64)
+
+
+def add_gnss_noise(gnss: np.ndarray, stddev: tuple[float, float, float], bias: tuple[float, float, float],
+                   rng: np.random.Generator) -> np.ndarray:
+    """CARLA's ``AGnssSensor`` noise: [lat, lon, alt] + bias + N(0, stddev) per component (a new array).
+
+    Args:
+        gnss: float64 [lat, lon [deg], alt [m]] from :func:`read_gnss`.
+        stddev, bias: (lat [deg], lon [deg], alt [m]).
+        rng: this tick's generator (:func:`letfuser_bench.envs.sensors.noise.tick_rng`); three draws.
+    """
+    return np.asarray(gnss, np.float64) + np.asarray(bias, np.float64) + rng.normal(0.0, stddev)
+
+
+def add_imu_noise(imu: np.ndarray, accel_stddev: tuple[float, float, float],
+                  gyro_stddev: tuple[float, float, float], gyro_bias: tuple[float, float, float],
+                  rng: np.random.Generator) -> np.ndarray:
+    """CARLA's ``AInertialMeasurementUnit`` noise on [ax, ay, az, gx, gy, gz, compass] (a new array).
+
+    Accelerometer + N(0, accel_stddev) [m/s²]; gyroscope + gyro_bias +
+    N(0, gyro_stddev) [rad/s]; the compass is noise-free, as in CARLA.
+    ``rng`` gives six draws (accelerometer x, y, z, then gyroscope x, y, z).
+    """
+    out = np.array(imu, np.float64)
+    out[0:3] += rng.normal(0.0, accel_stddev)
+    out[3:6] += np.asarray(gyro_bias, np.float64) + rng.normal(0.0, gyro_stddev)
+    return out
 
 
 def read_speedometer(ego: EgoKinematics) -> dict[str, float]:

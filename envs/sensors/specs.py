@@ -15,12 +15,23 @@ Supported types: ``sensor.camera.rgb``, ``sensor.camera.depth``,
 ``sensor.camera.semantic_segmentation``, ``sensor.lidar.ray_cast`` (rendered
 from depth, see :mod:`letfuser_bench.envs.sensors.lidar`), ``sensor.other.gnss``,
 ``sensor.other.imu``, ``sensor.speedometer``.
+
+Beyond type, pose and size, the specs model the CARLA blueprint attributes
+the leaderboard-1.0 agent wrapper sets (see
+:data:`letfuser_bench.sensor_limits.LEADERBOARD_1_0_SENSOR_OVERRIDES`): the
+rgb lens (``lens_circle_multiplier``, ``lens_circle_falloff``,
+``chromatic_aberration_intensity``, ``chromatic_aberration_offset``), the
+lidar's ``atmosphere_attenuation_rate`` and ``dropoff_*`` model, and the GNSS
+and IMU ``noise_*`` attributes. Their defaults are CARLA's blueprint defaults,
+except the lidar drop-off, which defaults to off (CARLA's blueprint: 0.45,
+0.8, 0.4) so that a lidar given without those attributes keeps its
+drop-off-free output; the ``lb1`` track sets CARLA's values.
 """
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from numbers import Integral, Real
 from typing import Any
 
@@ -57,6 +68,18 @@ SPEEDOMETER_TYPE = "sensor.speedometer"
 SENSOR_TYPES: tuple[str, ...] = (*CAMERA_TYPES, LIDAR_TYPE, GNSS_TYPE, IMU_TYPE, SPEEDOMETER_TYPE)
 MAX_RESOLUTION = 4096
 MOUNT_FIELDS = ("x", "y", "z", "roll", "pitch", "yaw")
+#: rgb-camera lens attributes (CARLA ``sensor.camera.rgb``); on depth / semantic cameras they stay unmodelled extras
+LENS_FIELDS = ("lens_circle_multiplier", "lens_circle_falloff", "chromatic_aberration_intensity",
+               "chromatic_aberration_offset")
+LIDAR_MODEL_FIELDS = ("atmosphere_attenuation_rate", "dropoff_general_rate", "dropoff_intensity_limit",
+                      "dropoff_zero_intensity")
+GNSS_NOISE_FIELDS = ("noise_lat_stddev", "noise_lon_stddev", "noise_alt_stddev",
+                     "noise_lat_bias", "noise_lon_bias", "noise_alt_bias")
+IMU_NOISE_FIELDS = ("noise_accel_stddev_x", "noise_accel_stddev_y", "noise_accel_stddev_z",
+                    "noise_gyro_stddev_x", "noise_gyro_stddev_y", "noise_gyro_stddev_z",
+                    "noise_gyro_bias_x", "noise_gyro_bias_y", "noise_gyro_bias_z")
+LENS_CIRCLE_RANGE = (0.0, 10.0)
+"""CARLA's documented range of ``lens_circle_multiplier`` and ``lens_circle_falloff``."""
 
 #: Per-type instance limits of the CARLA leaderboard 1.0 ``SENSORS_LIMITS``
 #: (depth / semantic cameras are not in the official list; TransFuser-family
@@ -78,7 +101,14 @@ class SensorSpecError(ValueError):
 
 @dataclass(frozen=True)
 class CameraSpec:
-    """A pinhole camera: ``width`` × ``height`` px, horizontal ``fov`` [deg]."""
+    """A pinhole camera: ``width`` × ``height`` px, horizontal ``fov`` [deg].
+
+    The lens attributes (CARLA defaults; applied to rgb images only, see
+    :mod:`letfuser_bench.envs.sensors.lens`): ``lens_circle_multiplier`` and
+    ``lens_circle_falloff`` (vignetting, both in [0, 10]),
+    ``chromatic_aberration_intensity`` (UE ``SceneFringeIntensity``, >= 0) and
+    ``chromatic_aberration_offset`` (normalised start radius, [0, 1]).
+    """
 
     id: str
     type: str
@@ -87,6 +117,10 @@ class CameraSpec:
     height: int
     fov: float
     extra: tuple[tuple[str, Any], ...] = field(default=(), compare=False)
+    lens_circle_multiplier: float = 0.0
+    lens_circle_falloff: float = 5.0
+    chromatic_aberration_intensity: float = 0.0
+    chromatic_aberration_offset: float = 0.0
 
     @property
     def kind(self) -> str:
@@ -101,13 +135,17 @@ class CameraSpec:
 
 @dataclass(frozen=True)
 class LidarSpec:
-    """``sensor.lidar.ray_cast`` with CARLA 0.9.10 defaults.
+    """``sensor.lidar.ray_cast`` with CARLA 0.9.10 defaults (drop-off off, see the module docstring).
 
     Attributes:
         channels: number of lasers; range: max distance [m];
         points_per_second: total points per second over all lasers;
         rotation_frequency: sweeps per second [Hz];
-        upper_fov, lower_fov: elevation of the highest / lowest laser [deg].
+        upper_fov, lower_fov: elevation of the highest / lowest laser [deg];
+        atmosphere_attenuation_rate: intensity = exp(−rate · distance) [1/m];
+        dropoff_general_rate: share of rays dropped at random, in [0, 1];
+        dropoff_intensity_limit: intensity above which no hit is dropped, in [0, 1];
+        dropoff_zero_intensity: probability of dropping a hit of intensity 0, in [0, 1].
     """
 
     id: str
@@ -120,26 +158,79 @@ class LidarSpec:
     lower_fov: float = -30.0
     extra: tuple[tuple[str, Any], ...] = field(default=(), compare=False)
     type: str = LIDAR_TYPE
+    atmosphere_attenuation_rate: float = 0.004
+    dropoff_general_rate: float = 0.0
+    dropoff_intensity_limit: float = 0.8
+    dropoff_zero_intensity: float = 0.0
 
 
 @dataclass(frozen=True)
 class GnssSpec:
-    """``sensor.other.gnss``: [lat, lon, alt] of the mount point."""
+    """``sensor.other.gnss``: [lat, lon, alt] of the mount point.
+
+    Noise as CARLA's ``AGnssSensor``: each reading adds ``bias + N(0, stddev)``
+    per component (lat, lon [deg], alt [m]); CARLA's defaults are all 0.
+    """
 
     id: str
     mount: Mount
     extra: tuple[tuple[str, Any], ...] = field(default=(), compare=False)
     type: str = GNSS_TYPE
+    noise_lat_stddev: float = 0.0
+    noise_lon_stddev: float = 0.0
+    noise_alt_stddev: float = 0.0
+    noise_lat_bias: float = 0.0
+    noise_lon_bias: float = 0.0
+    noise_alt_bias: float = 0.0
+
+    @property
+    def noise_stddev(self) -> tuple[float, float, float]:
+        """(lat [deg], lon [deg], alt [m]) standard deviations."""
+        return (self.noise_lat_stddev, self.noise_lon_stddev, self.noise_alt_stddev)
+
+    @property
+    def noise_bias(self) -> tuple[float, float, float]:
+        """(lat [deg], lon [deg], alt [m]) biases."""
+        return (self.noise_lat_bias, self.noise_lon_bias, self.noise_alt_bias)
 
 
 @dataclass(frozen=True)
 class ImuSpec:
-    """``sensor.other.imu``: [ax, ay, az, gx, gy, gz, compass] in the sensor frame."""
+    """``sensor.other.imu``: [ax, ay, az, gx, gy, gz, compass] in the sensor frame.
+
+    Noise as CARLA's ``AInertialMeasurementUnit``: accelerometer ``+ N(0,
+    noise_accel_stddev_*)`` [m/s²], gyroscope ``+ noise_gyro_bias_* + N(0,
+    noise_gyro_stddev_*)`` [rad/s], compass noise-free; CARLA's defaults are all 0.
+    """
 
     id: str
     mount: Mount
     extra: tuple[tuple[str, Any], ...] = field(default=(), compare=False)
     type: str = IMU_TYPE
+    noise_accel_stddev_x: float = 0.0
+    noise_accel_stddev_y: float = 0.0
+    noise_accel_stddev_z: float = 0.0
+    noise_gyro_stddev_x: float = 0.0
+    noise_gyro_stddev_y: float = 0.0
+    noise_gyro_stddev_z: float = 0.0
+    noise_gyro_bias_x: float = 0.0
+    noise_gyro_bias_y: float = 0.0
+    noise_gyro_bias_z: float = 0.0
+
+    @property
+    def accel_stddev(self) -> tuple[float, float, float]:
+        """Accelerometer noise (x, y, z) [m/s²]."""
+        return (self.noise_accel_stddev_x, self.noise_accel_stddev_y, self.noise_accel_stddev_z)
+
+    @property
+    def gyro_stddev(self) -> tuple[float, float, float]:
+        """Gyroscope noise (x, y, z) [rad/s]."""
+        return (self.noise_gyro_stddev_x, self.noise_gyro_stddev_y, self.noise_gyro_stddev_z)
+
+    @property
+    def gyro_bias(self) -> tuple[float, float, float]:
+        """Gyroscope bias (x, y, z) [rad/s]."""
+        return (self.noise_gyro_bias_x, self.noise_gyro_bias_y, self.noise_gyro_bias_z)
 
 
 @dataclass(frozen=True)
@@ -195,12 +286,39 @@ def _mount(d: Mapping, sid: str, stype: str, required: bool) -> Mount:
 
 _KNOWN = {
     "camera": {"type", "id", *MOUNT_FIELDS, "width", "height", "fov"},
+    "sensor.camera.rgb": {"type", "id", *MOUNT_FIELDS, "width", "height", "fov", *LENS_FIELDS},
     LIDAR_TYPE: {"type", "id", *MOUNT_FIELDS, "channels", "range", "points_per_second",
-                 "rotation_frequency", "upper_fov", "lower_fov"},
-    GNSS_TYPE: {"type", "id", *MOUNT_FIELDS},
-    IMU_TYPE: {"type", "id", *MOUNT_FIELDS},
+                 "rotation_frequency", "upper_fov", "lower_fov", *LIDAR_MODEL_FIELDS},
+    GNSS_TYPE: {"type", "id", *MOUNT_FIELDS, *GNSS_NOISE_FIELDS},
+    IMU_TYPE: {"type", "id", *MOUNT_FIELDS, *IMU_NOISE_FIELDS},
     SPEEDOMETER_TYPE: {"type", "id", *MOUNT_FIELDS},
 }
+
+
+def _bounded(d: Mapping, key: str, sid: str, stype: str, default: float, lo: float,
+             hi: float = math.inf) -> float:
+    """An optional number in [lo, hi] (``default`` when absent)."""
+    v = _real(d, key, sid, stype, default)
+    if not lo <= v <= hi:
+        span = f"in [{lo:g}, {hi:g}]" if math.isfinite(hi) else f">= {lo:g}"
+        raise _err(sid, stype, key, f"must be {span}, got {v}")
+    return v
+
+
+def _model_fields(d: Mapping, cls: type, names: tuple[str, ...], sid: str, stype: str,
+                  bounds: Mapping[str, tuple[float, float]]) -> dict[str, float]:
+    """The modelled optional attributes ``names`` of ``cls``, defaulting to the dataclass defaults."""
+    defaults = {f.name: f.default for f in fields(cls)}
+    return {k: _bounded(d, k, sid, stype, defaults[k], *bounds.get(k, (-math.inf, math.inf))) for k in names}
+
+
+_UNIT = (0.0, 1.0)
+_NON_NEGATIVE = (0.0, math.inf)
+_LENS_BOUNDS = {"lens_circle_multiplier": LENS_CIRCLE_RANGE, "lens_circle_falloff": LENS_CIRCLE_RANGE,
+                "chromatic_aberration_intensity": _NON_NEGATIVE, "chromatic_aberration_offset": _UNIT}
+_LIDAR_BOUNDS = {"atmosphere_attenuation_rate": _NON_NEGATIVE, "dropoff_general_rate": _UNIT,
+                 "dropoff_intensity_limit": _UNIT, "dropoff_zero_intensity": _UNIT}
+_NOISE_BOUNDS = {k: _NON_NEGATIVE for k in (*GNSS_NOISE_FIELDS, *IMU_NOISE_FIELDS) if "stddev" in k}
 
 
 def _extra(d: Mapping, known: set[str], sid: str, stype: str) -> tuple[tuple[str, Any], ...]:
@@ -250,6 +368,9 @@ def parse_sensor_spec(d: Mapping[str, Any], index: int | None = None) -> SensorS
         fov = _real(d, "fov", sid, stype)
         if not 0.0 < fov < 180.0:
             raise _err(sid, stype, "fov", f"must be in (0, 180) degrees, got {fov}")
+        if stype == "sensor.camera.rgb":
+            lens = _model_fields(d, CameraSpec, LENS_FIELDS, sid, stype, _LENS_BOUNDS)
+            return CameraSpec(sid_raw, stype, mount, width, height, fov, _extra(d, _KNOWN[stype], sid, stype), **lens)
         return CameraSpec(sid_raw, stype, mount, width, height, fov, _extra(d, _KNOWN["camera"], sid, stype))
     if stype == LIDAR_TYPE:
         mount = _mount(d, sid, stype, required=True)
@@ -265,11 +386,15 @@ def parse_sensor_spec(d: Mapping[str, Any], index: int | None = None) -> SensorS
         low = _real(d, "lower_fov", sid, stype, -30.0)
         if not -90.0 <= low < up <= 90.0:
             raise _err(sid, stype, "upper_fov", f"needs -90 <= lower_fov < upper_fov <= 90, got {low}, {up}")
-        return LidarSpec(sid_raw, mount, channels, rng, pps, rot, up, low, _extra(d, _KNOWN[LIDAR_TYPE], sid, stype))
+        model = _model_fields(d, LidarSpec, LIDAR_MODEL_FIELDS, sid, stype, _LIDAR_BOUNDS)
+        return LidarSpec(sid_raw, mount, channels, rng, pps, rot, up, low, _extra(d, _KNOWN[LIDAR_TYPE], sid, stype),
+                         **model)
     if stype == GNSS_TYPE:
-        return GnssSpec(sid_raw, _mount(d, sid, stype, True), _extra(d, _KNOWN[GNSS_TYPE], sid, stype))
+        noise = _model_fields(d, GnssSpec, GNSS_NOISE_FIELDS, sid, stype, _NOISE_BOUNDS)
+        return GnssSpec(sid_raw, _mount(d, sid, stype, True), _extra(d, _KNOWN[GNSS_TYPE], sid, stype), **noise)
     if stype == IMU_TYPE:
-        return ImuSpec(sid_raw, _mount(d, sid, stype, True), _extra(d, _KNOWN[IMU_TYPE], sid, stype))
+        noise = _model_fields(d, ImuSpec, IMU_NOISE_FIELDS, sid, stype, _NOISE_BOUNDS)
+        return ImuSpec(sid_raw, _mount(d, sid, stype, True), _extra(d, _KNOWN[IMU_TYPE], sid, stype), **noise)
     return SpeedometerSpec(sid_raw, _mount(d, sid, stype, False), _extra(d, _KNOWN[SPEEDOMETER_TYPE], sid, stype))
 
 
@@ -297,11 +422,23 @@ def spec_to_dict(spec: SensorSpec) -> dict[str, Any]:
                          "x": m.x, "y": m.y, "z": m.z, "roll": m.roll, "pitch": m.pitch, "yaw": m.yaw}
     if isinstance(spec, CameraSpec):
         d.update(width=spec.width, height=spec.height, fov=spec.fov)
+        d.update(_non_default(spec, LENS_FIELDS))
     elif isinstance(spec, LidarSpec):
         d.update(channels=spec.channels, range=spec.range, points_per_second=spec.points_per_second,
                  rotation_frequency=spec.rotation_frequency, upper_fov=spec.upper_fov, lower_fov=spec.lower_fov)
+        d.update(_non_default(spec, LIDAR_MODEL_FIELDS))
+    elif isinstance(spec, GnssSpec):
+        d.update(_non_default(spec, GNSS_NOISE_FIELDS))
+    elif isinstance(spec, ImuSpec):
+        d.update(_non_default(spec, IMU_NOISE_FIELDS))
     d.update(dict(spec.extra))
     return d
+
+
+def _non_default(spec: SensorSpec, names: tuple[str, ...]) -> dict[str, float]:
+    """The modelled attributes of ``spec`` that differ from their defaults (a default-only spec adds none)."""
+    defaults = {f.name: f.default for f in fields(spec)}
+    return {k: getattr(spec, k) for k in names if getattr(spec, k) != defaults[k]}
 
 
 def check_sensor_limits(

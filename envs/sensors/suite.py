@@ -8,6 +8,13 @@
 Cameras with the same mount, resolution and fov share one render pass (an
 rgb + depth + semantic triple at one mount is rendered once), and all passes
 of one resolution and fov are rendered in a single njit call.
+
+Per sensor, the modelled CARLA attributes of its spec apply: the rgb lens
+(:mod:`letfuser_bench.envs.sensors.lens`, rgb data only; the raw frames and
+depth / semantic data are untouched), the lidar's drop-off, and GNSS / IMU
+noise. Random draws are keyed by ``(noise_seed, sensor id, frame)``
+(:mod:`letfuser_bench.envs.sensors.noise`): the caller passes the route's seed
+and a tick reads the same whenever and wherever it is read.
 """
 from __future__ import annotations
 
@@ -18,9 +25,18 @@ from typing import Any
 import numpy as np
 
 from letfuser_bench.envs.sensors.carla_format import encode_depth, encode_semantic
-from letfuser_bench.envs.sensors.kinematics import EgoKinematics, read_gnss, read_imu, read_speedometer
+from letfuser_bench.envs.sensors.kinematics import (
+    EgoKinematics,
+    add_gnss_noise,
+    add_imu_noise,
+    read_gnss,
+    read_imu,
+    read_speedometer,
+)
+from letfuser_bench.envs.sensors.lens import LensEffect, LensSettings
 from letfuser_bench.envs.sensors.lidar import LidarRenderer
 from letfuser_bench.envs.sensors.lighting import Lighting
+from letfuser_bench.envs.sensors.noise import STREAM_GNSS, STREAM_IMU, tick_rng
 from letfuser_bench.envs.sensors.renderer import CameraRenderer, PreparedScene
 from letfuser_bench.envs.sensors.specs import (
     CameraSpec,
@@ -34,7 +50,7 @@ from letfuser_bench.envs.sensors.specs import (
 from letfuser_bench.envs.sensors.transforms import Mount
 from letfuser_bench.envs.world.geometry import BoxSet
 
-__all__ = ["SensorSuite", "CameraFrame"]
+__all__ = ["SensorSuite", "CameraFrame", "lens_settings"]
 
 
 @dataclass(frozen=True)
@@ -98,6 +114,14 @@ class SensorSuite:
             for g, mounts in groups.items()
         }
         self._lidars = {s.id: LidarRenderer(scene, s, fps=fps) for s in self.specs if isinstance(s, LidarSpec)}
+        self._lenses: dict[str, LensEffect] = {}
+        shared: dict[tuple[int, int, LensSettings], LensEffect] = {}
+        for s in self.specs:
+            if isinstance(s, CameraSpec) and s.kind == "rgb":
+                settings = lens_settings(s)
+                if settings.active:
+                    key = (s.width, s.height, settings)
+                    self._lenses[s.id] = shared.setdefault(key, LensEffect(s.width, s.height, settings))
 
     @property
     def n_render_passes(self) -> int:
@@ -122,9 +146,10 @@ class SensorSuite:
         return frames
 
     def read_with_frames(
-        self, ego: EgoKinematics, boxes: BoxSet | None, frame: int, lighting: Lighting | None = None
+        self, ego: EgoKinematics, boxes: BoxSet | None, frame: int, lighting: Lighting | None = None,
+        noise_seed: int = 0,
     ) -> tuple[dict[str, tuple[int, Any]], dict[str, CameraFrame]]:
-        """:meth:`read` plus the raw camera frames (float depth, tags) it was built from."""
+        """:meth:`read` plus the raw camera frames (float depth, tags, lens-free colour) it was built from."""
         frames = self.render_cameras(ego, boxes, lighting) if self._groups else {}
         data: dict[str, tuple[int, Any]] = {}
         rgb_given: set[int] = set()
@@ -132,25 +157,38 @@ class SensorSuite:
             if isinstance(s, CameraSpec):
                 f = frames[s.id]
                 if s.kind == "rgb":
-                    img = f.bgra if id(f.bgra) not in rgb_given else f.bgra.copy()
-                    rgb_given.add(id(f.bgra))
+                    lens = self._lenses.get(s.id)
+                    if lens is not None:
+                        img = lens.apply(f.bgra)
+                    else:
+                        img = f.bgra if id(f.bgra) not in rgb_given else f.bgra.copy()
+                        rgb_given.add(id(f.bgra))
                 elif s.kind == "depth":
                     img = encode_depth(f.depth)
                 else:
                     img = encode_semantic(f.semantic)
                 data[s.id] = (frame, img)
             elif isinstance(s, LidarSpec):
-                data[s.id] = (frame, self._lidars[s.id].read(ego, boxes, frame, lighting))
+                data[s.id] = (frame, self._lidars[s.id].read(ego, boxes, frame, lighting, seed=noise_seed))
             elif isinstance(s, GnssSpec):
-                data[s.id] = (frame, read_gnss(ego, s.mount, *self.gnss_reference))
+                value = read_gnss(ego, s.mount, *self.gnss_reference)
+                if any(s.noise_stddev) or any(s.noise_bias):
+                    value = add_gnss_noise(value, s.noise_stddev, s.noise_bias,
+                                           tick_rng(noise_seed, s.id, frame, STREAM_GNSS))
+                data[s.id] = (frame, value)
             elif isinstance(s, ImuSpec):
-                data[s.id] = (frame, read_imu(ego, s.mount))
+                value = read_imu(ego, s.mount)
+                if any(s.accel_stddev) or any(s.gyro_stddev) or any(s.gyro_bias):
+                    value = add_imu_noise(value, s.accel_stddev, s.gyro_stddev, s.gyro_bias,
+                                          tick_rng(noise_seed, s.id, frame, STREAM_IMU))
+                data[s.id] = (frame, value)
             elif isinstance(s, SpeedometerSpec):
                 data[s.id] = (frame, read_speedometer(ego))
         return data, frames
 
     def read(
-        self, ego: EgoKinematics, boxes: BoxSet | None, frame: int, lighting: Lighting | None = None
+        self, ego: EgoKinematics, boxes: BoxSet | None, frame: int, lighting: Lighting | None = None,
+        noise_seed: int = 0,
     ) -> dict[str, tuple[int, Any]]:
         """One tick of sensor data, ``{sensor id: (frame, data)}`` as the leaderboard hands to ``run_step``.
 
@@ -164,5 +202,13 @@ class SensorSuite:
                 body should be visible).
             frame: the simulation frame number carried in each tuple.
             lighting: per-route lighting (default lighting if None).
+            noise_seed: the route's seed, keying the lidar drop-off and the
+                GNSS / IMU noise draws (no effect on noise-free sensors).
         """
-        return self.read_with_frames(ego, boxes, frame, lighting)[0]
+        return self.read_with_frames(ego, boxes, frame, lighting, noise_seed)[0]
+
+
+def lens_settings(spec: CameraSpec) -> LensSettings:
+    """The lens attributes of a camera spec."""
+    return LensSettings(spec.lens_circle_multiplier, spec.lens_circle_falloff,
+                        spec.chromatic_aberration_intensity, spec.chromatic_aberration_offset)

@@ -2,7 +2,9 @@
 import pytest
 
 from letfuser_bench.agents.base import Track
+from letfuser_bench.envs.sensors.specs import parse_sensor_specs
 from letfuser_bench.sensor_limits import (
+    LEADERBOARD_1_0_SENSOR_OVERRIDES,
     SENSOR_TRACKS,
     InvalidSensorsError,
     get_sensor_limits,
@@ -108,16 +110,55 @@ def test_icons():
         "carla_camera", "carla_camera", "carla_lidar", "carla_gnss", "carla_imu", "carla_speedometer"]
 
 
-@pytest.mark.parametrize("sensor, needle", [
+@pytest.mark.parametrize("sensor, needle, track", [
     ({"type": "sensor.camera.rgb", "id": "huge", "x": 1.3, "y": 0.0, "z": 2.3, "roll": 0.0, "pitch": 0.0,
-      "yaw": 0.0, "width": 20000, "height": 20000, "fov": 90}, "width"),
+      "yaw": 0.0, "width": 20000, "height": 20000, "fov": 90}, "width", "lb1"),
     ({"type": "sensor.lidar.ray_cast", "id": "dense", "x": 0.0, "y": 0.0, "z": 2.5, "roll": 0.0, "pitch": 0.0,
-      "yaw": 0.0, "channels": 100000}, "channels"),
+      "yaw": 0.0, "channels": 100000}, "channels", "letfuser"),
     ({"type": "sensor.lidar.ray_cast", "id": "fast", "x": 0.0, "y": 0.0, "z": 2.5, "roll": 0.0, "pitch": 0.0,
-      "yaw": 0.0, "points_per_second": 10 ** 9}, "points_per_second"),
+      "yaw": 0.0, "points_per_second": 10 ** 9}, "points_per_second", "letfuser"),
 ])
-def test_sensors_the_simulator_cannot_render_are_invalid_not_a_crash(sensor: dict, needle: str) -> None:
+def test_sensors_the_simulator_cannot_render_are_invalid_not_a_crash(sensor: dict, needle: str, track: str) -> None:
     """A 20000×20000 camera or a 100,000-channel lidar is the agent's invalid sensor list
-    (the run is Rejected, exit 2), not a simulator crash retried on every --resume."""
+    (the run is Rejected, exit 2), not a simulator crash retried on every --resume.
+    (On lb1 the lidar's own attributes are replaced by the leaderboard's, as the wrapper does.)"""
     with pytest.raises(InvalidSensorsError, match=needle):
-        validate_sensors([sensor], "lb1")
+        validate_sensors([sensor], track)
+
+
+def test_lb1_sets_the_sensors_as_the_leaderboard_wrapper_does():
+    """leaderboard-1.0 ``AgentWrapper.setup_sensors``: these values replace whatever the agent asks."""
+    asked = [cam("front"), {**LIDAR, "range": 10.0, "channels": 16, "points_per_second": 1000}, GNSS, IMU, SPEED,
+             cam("d", "depth")]
+    front, lidar, gps, imu, speed, depth = validate_sensors(asked, "lb1")
+    assert {k: front[k] for k in ("lens_circle_multiplier", "lens_circle_falloff", "chromatic_aberration_intensity",
+                                  "chromatic_aberration_offset")} == {
+        "lens_circle_multiplier": 3.0, "lens_circle_falloff": 3.0, "chromatic_aberration_intensity": 0.5,
+        "chromatic_aberration_offset": 0.0}
+    assert (front["width"], front["height"], front["fov"]) == (320, 160, 60)  # the agent's own
+    assert {k: lidar[k] for k in LEADERBOARD_1_0_SENSOR_OVERRIDES["sensor.lidar.ray_cast"]} == {
+        "range": 85.0, "rotation_frequency": 10.0, "channels": 64, "upper_fov": 10.0, "lower_fov": -30.0,
+        "points_per_second": 600000, "atmosphere_attenuation_rate": 0.004, "dropoff_general_rate": 0.45,
+        "dropoff_intensity_limit": 0.8, "dropoff_zero_intensity": 0.4}
+    assert (lidar["x"], lidar["yaw"]) == (1.3, -90.0)  # the pose stays the agent's
+    assert [gps[f"noise_{c}_stddev"] for c in ("lat", "lon", "alt")] == [0.000005] * 3
+    assert [gps[f"noise_{c}_bias"] for c in ("lat", "lon", "alt")] == [0.0] * 3
+    assert [imu[f"noise_accel_stddev_{a}"] for a in "xyz"] == [0.001, 0.001, 0.015]
+    assert [imu[f"noise_gyro_stddev_{a}"] for a in "xyz"] == [0.001] * 3
+    assert speed == {**SPEED, "x": 0.0, "y": 0.0, "z": 0.0, "roll": 0.0, "pitch": 0.0, "yaw": 0.0}
+    assert depth == cam("d", "depth")  # not a leaderboard sensor: no lens
+    # the environment models every attribute: the specs carry them
+    specs = parse_sensor_specs([front, lidar, gps, imu])
+    assert specs[0].lens_circle_multiplier == 3.0 and specs[0].extra == ()
+    assert (specs[1].channels, specs[1].range, specs[1].dropoff_general_rate) == (64, 85.0, 0.45)
+    assert specs[2].noise_stddev == (0.000005,) * 3 and specs[3].accel_stddev == (0.001, 0.001, 0.015)
+    # the agent's dicts are not modified
+    assert asked[1]["range"] == 10.0 and "lens_circle_multiplier" not in asked[0]
+
+
+def test_other_tracks_keep_the_agents_attributes():
+    asked = [cam("front"), {**LIDAR, "range": 10.0}, GNSS, IMU]
+    front, lidar, gps, imu = validate_sensors(asked, "letfuser")
+    assert "lens_circle_multiplier" not in front and lidar["range"] == 10.0 and "channels" not in lidar
+    assert not any(k.startswith("noise_") for k in (*gps, *imu))
+    assert SENSOR_TRACKS["letfuser"].overrides == {}
