@@ -5,6 +5,9 @@
 
 Prints, for an ego driving 0.5 m per frame along a street with moving traffic:
 
+* rig renders/s in today's flat look and in the detailed look (shaped actors,
+  textures, shadows; ``--appearance`` picks one) under ``--weather``;
+
 * rig renders/s — the three LeTFuser cameras (yaw −60/0/+60, 320×160, fov 60),
   each producing rgb + planar depth + semantics in one pass (one njit call);
 * suite reads/s — ``SensorSuite.read`` of the agent's full sensor list
@@ -44,8 +47,10 @@ from letfuser_bench.envs.sensors import (  # noqa: E402
     random_lighting,
     strips_from_input_data,
 )
+from letfuser_bench.envs.sensors import renderer as renderer_module  # noqa: E402
 from letfuser_bench.envs.sensors.letfuser_rig import DEFAULT_RIG  # noqa: E402
 from letfuser_bench.envs.sensors.transforms import Mount  # noqa: E402
+from letfuser_bench.envs.sensors.weather import UnknownWeatherError, weather_lighting  # noqa: E402
 from letfuser_bench.envs.world.geometry import BoxSet, Mesh  # noqa: E402
 
 RIG_MOUNTS = [Mount(DEFAULT_RIG.x, DEFAULT_RIG.y, DEFAULT_RIG.z, 0.0, 0.0, yaw) for _, yaw in DEFAULT_RIG.sides()]
@@ -181,7 +186,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--view-range", type=float, default=150.0, help="camera culling radius [m]")
     ap.add_argument("--no-pin", action="store_true", help="do not pin the process to one CPU")
     ap.add_argument("--env-steps", type=int, default=400, help="full-env steps measured (real towns)")
+    ap.add_argument("--appearance", choices=("both", "detailed", "flat"), default="both",
+                    help="camera look timed: the detailed look, today's flat look, or both side by side (default)")
+    ap.add_argument("--antialias", action="store_true", help="time the detailed look with anti-aliasing on")
+    ap.add_argument("--weather", default="ClearNoon",
+                    help="CARLA weather preset rendered (e.g. HardRainNoon, ClearSunset), or 'random' (seeded)")
     args = ap.parse_args(argv)
+    if args.weather == "random":
+        lighting = random_lighting(np.random.default_rng(args.seed))
+    else:
+        try:
+            lighting = weather_lighting(args.weather)
+        except UnknownWeatherError as e:
+            print(f"sensor_speed: --weather: {e}", file=sys.stderr)
+            return 2
 
     import numba
 
@@ -195,20 +213,24 @@ def main(argv: list[str] | None = None) -> int:
     t1 = time.perf_counter()
     scene = PreparedScene(bench.mesh)
     t2 = time.perf_counter()
-    lighting = random_lighting(np.random.default_rng(args.seed))
     print(f"scene: {bench.name}: {bench.mesh.n_faces} faces, {len(bench.boxes(0))} boxes; "
           f"built in {t1 - t0:.2f} s, prepared (grid {scene.nx}x{scene.ny} of {scene.cell_size:.0f} m) "
           f"in {t2 - t1:.2f} s")
     print(f"one core: numba threads = {numba.get_num_threads()}, "
           f"affinity = {sorted(os.sched_getaffinity(0)) if hasattr(os, 'sched_getaffinity') else 'n/a'}")
 
-    rig = CameraRenderer(scene, 320, 160, 60.0, view_range=args.view_range)
     egos, boxes = bench.egos, bench.boxes
     n = len(egos)
     box_cache = [boxes(k) for k in range(n)]  # traffic is not part of the sensor cost
 
-    wall, cpu = _best_rate(lambda k: rig.render_mounts(egos[k], RIG_MOUNTS, box_cache[k], lighting), n, args.repeat)
-    print(_line("rig renders (3 cameras x rgb+depth+semantic, 320x160, one pass each)", wall, cpu))
+    looks = ("flat", "detailed") if args.appearance == "both" else (args.appearance,)
+    for look in looks:
+        rig = CameraRenderer(scene, 320, 160, 60.0, view_range=args.view_range, appearance=look,
+                             antialias=args.antialias and look == "detailed")
+        wall, cpu = _best_rate(lambda k, rig=rig: rig.render_mounts(egos[k], RIG_MOUNTS, box_cache[k], lighting),
+                               n, args.repeat)
+        label = "today's flat look" if look == "flat" else "detailed look" + (", antialiased" if args.antialias else "")
+        print(_line(f"rig renders, {label} (3 cameras x rgb+depth+semantic, 320x160, one pass each)", wall, cpu))
 
     for label, specs in (("LETFUSER_RIG", LETFUSER_RIG), ("LETFUSER_RIG_WITH_SEMANTICS", LETFUSER_RIG_WITH_SEMANTICS)):
         suite = SensorSuite(specs, scene, view_range=args.view_range)
@@ -221,9 +243,13 @@ def main(argv: list[str] | None = None) -> int:
     wall, cpu = _best_rate(lambda k: strips_from_input_data(data), min(n, 100), args.repeat)
     print(_line("strip builds (rgb + depth 160x768 from input_data)", wall, cpu))
     if args.town != "synthetic":
-        ours, stock = full_env_rates(args.town, args.env_steps, args.seed)
-        print(f"full env steps (LeTFuser rig + 1WN traffic, {args.town}): {ours:7.1f}/s wall "
-              f"({ours / 20.0:.1f}x real time at 20 Hz)")
+        stock = 0.0
+        for look in looks:
+            renderer_module.DEFAULT_APPEARANCE = look
+            ours, stock = full_env_rates(args.town, args.env_steps, args.seed)
+            print(f"full env steps, {look} look (LeTFuser rig + 1WN traffic, {args.town}): {ours:7.1f}/s wall "
+                  f"({ours / 20.0:.1f}x real time at 20 Hz)")
+        renderer_module.DEFAULT_APPEARANCE = "detailed"
         print(f"stock highway-env intersection-v1 steps (ContinuousAction, random): {stock:7.1f}/s wall; "
               f"ours / stock = {ours / stock:.1f}")
     return 0

@@ -4,7 +4,7 @@ The leaderboard 1.0 layout, with scenario triggers inside each route in the
 2.0 layout::
 
     <routes>
-      <route id="0" town="Town05">
+      <route id="0" town="Town05" weather="ClearNoon">   (weather optional: a CARLA preset)
         <waypoint x="..." y="..." z="0.0" pitch="0.0" roll="0.0" yaw="..."/>
         ...
         <scenarios>
@@ -32,6 +32,7 @@ import defusedxml.ElementTree as SafeET
 import numpy as np
 
 from letfuser_bench.envs.scenarios.base import ScenarioEvent, canonical_event_type
+from letfuser_bench.envs.sensors.weather import UnknownWeatherError, check_weather_name
 from letfuser_bench.envs.world.routing import DenseRoute, RoutingError, downsample_indices, plan_route
 from letfuser_bench.envs.world.town import TOWN_NAMES, make_town
 from letfuser_bench.route_sets import ROUTES_DIR
@@ -51,14 +52,16 @@ class RouteFileError(ValueError):
 
 @dataclass(frozen=True)
 class RouteDefinition:
-    """One ``<route>`` as written: id, town, keypoints (K, 2) [m], first yaw [rad] and
-    scenario triggers (name, type, (x, y))."""
+    """One ``<route>`` as written: id, town, keypoints (K, 2) [m], first yaw [rad],
+    scenario triggers (name, type, (x, y)) and the CARLA weather preset of its
+    ``weather`` attribute (None when absent: the run's own lighting)."""
 
     id: str
     town: str
     keypoints: np.ndarray
     first_yaw: float | None
     scenarios: tuple[tuple[str, str, tuple[float, float]], ...]
+    weather: str | None = None
 
 
 @dataclass(frozen=True)
@@ -175,7 +178,13 @@ def parse_route_file(path: str | Path) -> list[RouteDefinition]:
             if tp is None:
                 raise RouteFileError(f"{where}: scenario {name!r} has no <trigger_point>")
             scen.append((name, stype, (_float(tp, "x", where), _float(tp, "y", where))))
-        out.append(RouteDefinition(rid, town, pts, None if yaw is None else np.radians(yaw), tuple(scen)))
+        weather = el.get("weather")
+        if weather is not None:
+            try:
+                check_weather_name(weather)
+            except UnknownWeatherError as e:
+                raise RouteFileError(f"{where}: {e}") from None
+        out.append(RouteDefinition(rid, town, pts, None if yaw is None else np.radians(yaw), tuple(scen), weather))
     if not out:
         raise RouteFileError(f"{path}: no <route> elements")
     return out

@@ -25,6 +25,11 @@ class Lighting:
         fog_distance: distance [m] at which fog reaches half of ``fog_max``;
             0 disables fog.
         fog_max: largest fraction of the fog colour (the horizon colour) mixed in [0..1].
+        wetness: how wet the ground looks [0..1] (darker asphalt and pavement).
+        puddles: share of the road under standing water [0..1] (puddles mirror the sky).
+        rain: falling rain [0..1] (streaks over the image).
+        shadow: fraction of the direct sunlight a shadow removes on the ground [0..1]
+            (0: no shadows; cast by buildings, trees and actors in the detailed look).
     """
 
     sun_azimuth: float = 135.0
@@ -36,20 +41,31 @@ class Lighting:
     sky_horizon: tuple[int, int, int] = (190, 210, 230)
     fog_distance: float = 0.0
     fog_max: float = 0.0
+    wetness: float = 0.0
+    puddles: float = 0.0
+    rain: float = 0.0
+    shadow: float = 0.6
 
     def sun_direction(self) -> np.ndarray:
         """(3,) unit world vector pointing from the ground towards the sun."""
         az, el = math.radians(self.sun_azimuth), math.radians(self.sun_elevation)
         return np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
 
+    def shadow_factor(self) -> float:
+        """Brightness of shadowed level ground relative to sunlit level ground (1 = no shadow)."""
+        sz = max(0.0, float(self.sun_direction()[2]))
+        lit = self.ambient + self.diffuse * sz
+        return (self.ambient + self.diffuse * sz * (1.0 - self.shadow)) / lit if lit > 0 else 1.0
+
     def packed(self) -> np.ndarray:
-        """(18,) float64 array the njit kernel reads (layout private to the renderer)."""
+        """(24,) float64 array the njit kernel reads (layout private to the renderer)."""
         s = self.sun_direction()
         return np.array(
             [
                 s[0], s[1], s[2], self.ambient, self.diffuse,
                 *self.tint, *self.sky_zenith, *self.sky_horizon,
                 self.fog_distance, self.fog_max, 0.0, 0.0,
+                self.wetness, self.puddles, self.rain, self.shadow_factor(), 0.0, 0.0,
             ],
             np.float64,
         )

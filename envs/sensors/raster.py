@@ -38,6 +38,16 @@ Algorithm, per camera (all cameras of one call share resolution and fov):
    towards the camera), optional fog by distance, or the sky gradient
    (semantic 13, depth 1000 m) where nothing was hit. Writes BGRA uint8,
    float32 planar depth [m] and uint8 tags, aligned pixel for pixel.
+7. **Detailed look** (``detail``; colour only, depth and tags untouched):
+   lamps and vehicle lights are unshaded (lit); then, per pixel, the surface
+   point is rebuilt from depth and ray and textured by its face's material
+   (asphalt grain, wear and repair patches, standing water; worn markings;
+   paving tiles; kerb stones; facades with floors, windows, doors and shop
+   windows from a wrapping pattern tile; foliage and grass variation) from
+   seeded noise tiles, evaluated once per 2x2 block and face; level ground
+   in the shadow of roofs and canopies (a per-sun map) or of actors (a
+   per-frame map around the cameras) loses ``light.shadow`` of the sun;
+   fog; rain streaks. Optional edge anti-aliasing softens colour edges.
 """
 from __future__ import annotations
 
@@ -48,6 +58,24 @@ from numba import njit
 
 FAR_PLANE: float = 1000.0
 SKY_TAG: int = 13
+# Surface materials of the detailed look (procedural textures in the resolve; see _texture).
+MAT_NONE, MAT_ASPHALT, MAT_MARKING, MAT_PAVEMENT, MAT_KERB, MAT_FACADE, MAT_GLASS, MAT_FOLIAGE, MAT_GRASS, \
+    MAT_ROOF = range(10)
+FLOOR_HEIGHT: float = 3.5  #: [m] storey height of the procedural facades
+WINDOW_PITCH: float = 3.0  #: [m] distance between facade window columns
+PAVING_TILE: float = 0.6  #: [m] sidewalk tile edge
+KERB_STONE: float = 1.0  #: [m] kerb stone length
+TEXTURE_RANGE: float = 60.0  #: [m] beyond this only facades are textured (finer patterns are sub-pixel)
+GRAIN_DISTANCE: float = 20.0  #: [m] distance at which the fine grain has faded to half (no shimmer far away)
+DYN_SHADOW_RES: float = 0.2  #: [m] cell of the per-frame actor shadow map
+DYN_SHADOW_CELLS: int = 400  #: cells per side of that map (80 m around the first camera)
+MAX_SHADOW_LENGTH: float = 40.0  #: [m] longest shadow offset drawn (low sun)
+TEX_SIZE: int = 256  #: texels per side of the wrapping noise tiles (64 KB each: they stay in cache)
+TEX_MASK: int = TEX_SIZE - 1
+SMOOTH_FEATURE: int = 32  #: texels between the random values of the smooth noise tile
+FACADE_TEXELS: int = 16  #: texels per window column and per storey in the facade tile
+FACADE_COLUMNS: int = 8  #: window columns in the facade tile (it wraps along the wall; a power of two)
+FACADE_FLOORS: int = 8  #: storeys in the facade tile (the ground floor, then upper floors; a power of two)
 TILE_SHIFT: int = 3  # 8x8 pixel occlusion tiles
 MAX_LAYER: int = 127
 MAX_TRIANGLES: int = 1 << 24
@@ -393,6 +421,441 @@ def _volume_occluded(xa, xb, ya, yb, za, zb, px, py, pz, r00, r01, r02, r10, r11
     return _occluded(i0, i1, j0, j1, wmax * (1.0 + tol), tile_minw, tile_dirty, wbuf, width, height)
 
 
+@njit(cache=True, inline="always")
+def _h(ix, iy, seed):
+    """Hash of an integer lattice point and a seed to [0, 1)."""
+    h = (ix * 374761393 + iy * 668265263 + seed * 1442695041) & 0xFFFFFFFF
+    h = ((h ^ (h >> 13)) * 1274126177) & 0xFFFFFFFF
+    h ^= h >> 16
+    return h * 2.3283064365386963e-10
+
+
+@njit(cache=True, inline="always")
+def _t0(tex, u, v):
+    """White-noise texel (0..1) at integer-ish coordinates (u, v) (wraps every TEX_SIZE)."""
+    return tex[0, np.int64(v) & TEX_MASK, np.int64(u) & TEX_MASK] * (1.0 / 255.0)
+
+
+@njit(cache=True, inline="always")
+def _t1(tex, u, v):
+    """Smooth-noise texel (0..1, features about SMOOTH_FEATURE texels wide) at (u, v) (wraps every TEX_SIZE)."""
+    return tex[1, np.int64(v) & TEX_MASK, np.int64(u) & TEX_MASK] * (1.0 / 255.0)
+
+
+@njit(cache=True, inline="always")
+def _texture(mat, wx, wy, wz, nx, ny, dist, tex, ftile, light):
+    """Procedural texture of a surface point: per-channel multipliers and a mix colour.
+
+    Returns (mr, mg, mb, f, xr, xg, xb): the pixel becomes c * m * (1 - f) + x * f.
+    ``(nx, ny)`` is the horizontal part of the face normal (walls), ``dist`` the
+    depth [m]; ``tex`` the seeded noise tiles of :func:`noise_tiles`, ``ftile``
+    the facade pattern of :func:`facade_tile`.
+    """
+    lod = 1.0 / (1.0 + dist * (1.0 / GRAIN_DISTANCE))
+    wet = light[18]
+    m = 1.0
+    mr = mg = mb = 1.0
+    f = 0.0
+    xr = xg = xb = 0.0
+    if mat == MAT_ASPHALT:
+        m = 1.0 + 0.2 * (_t0(tex, wx * 8.0, wy * 8.0) - 0.5) * lod + 0.26 * (_t1(tex, wx * 4.8, wy * 4.8) - 0.5)
+        patch = _t1(tex, wx * 10.0 + 97.0, wy * 10.0 + 41.0)
+        if patch > 0.78:
+            m *= 0.86  # repair patches
+        m *= 1.0 - 0.3 * wet
+        if light[19] > 0.0 and patch < 0.3 * light[19]:
+            f = 0.35  # standing water mirrors the sky
+        elif wet > 0.0:
+            f = 0.1 * wet
+        xr, xg, xb = light[11] * 0.8, light[12] * 0.8, light[13] * 0.8
+    elif mat == MAT_MARKING:
+        worn = min(0.75, max(0.0, (0.42 - _t1(tex, wx * 40.0 + 13.0, wy * 40.0)) * 3.0))
+        m = (1.0 - 0.62 * worn) * (1.0 + 0.1 * (_t0(tex, wx * 8.0, wy * 8.0) - 0.5) * lod) * (1.0 - 0.15 * wet)
+    elif mat == MAT_PAVEMENT:
+        ux = wx * (1.0 / PAVING_TILE) + 4096.0
+        uy = wy * (1.0 / PAVING_TILE) + 4096.0
+        iu = np.int64(ux)
+        iv = np.int64(uy)
+        m = 0.92 + 0.14 * _t0(tex, iu + 77, iv)
+        if lod > 0.35:
+            if ux - iu < 0.07 or uy - iv < 0.07:
+                m *= 0.78
+        else:
+            m *= 0.97
+        m *= 1.0 - 0.25 * wet
+    elif mat == MAT_KERB or mat == MAT_FACADE or mat == MAT_GLASS:
+        t = wy * nx - wx * ny + 4096.0  # along the wall (unit normal, level for walls)
+        if mat == MAT_KERB:
+            u = t * (1.0 / KERB_STONE)
+            iu = np.int64(u)
+            m = 0.88 + 0.16 * _t0(tex, iu, 31)
+            if u - iu < 0.05:
+                m *= 0.7
+            m *= 1.0 - 0.25 * wet
+        elif mat == MAT_GLASS:
+            m = 0.85 + 0.3 * _t0(tex, t * (1.0 / 1.5), wz * (1.0 / FLOOR_HEIGHT) + 57.0)
+        else:
+            # the facade pattern tile: FACADE_COLUMNS window columns x FACADE_FLOORS storeys, wrapping
+            v = np.int64(max(0.0, (wz - 0.15) * (FACADE_TEXELS / FLOOR_HEIGHT)))
+            if v >= FACADE_FLOORS * FACADE_TEXELS:  # higher storeys repeat the upper floors (no modulo: slow)
+                v &= FACADE_FLOORS * FACADE_TEXELS - 1
+                if v < FACADE_TEXELS:
+                    v += FACADE_TEXELS
+            u = np.int64(t * (FACADE_TEXELS / WINDOW_PITCH)) & (FACADE_COLUMNS * FACADE_TEXELS - 1)
+            mr = ftile[v, u, 0] * (1.0 / 100.0)
+            mg = ftile[v, u, 1] * (1.0 / 100.0)
+            mb = ftile[v, u, 2] * (1.0 / 100.0)
+    elif mat == MAT_FOLIAGE:
+        n1 = _t1(tex, (wx + wz) * 48.0, (wy - wz) * 48.0)
+        m = 0.72 + 0.55 * n1 + 0.16 * (_t0(tex, (wx + wz) * 6.0, (wy - wz) * 6.0) - 0.5) * lod
+        mr = 1.0 + 0.3 * (n1 - 0.5)
+    elif mat == MAT_GRASS:
+        n1 = _t1(tex, wx * 12.0 + 151.0, wy * 12.0)
+        m = 0.82 + 0.32 * n1 + 0.14 * (_t0(tex, wx * 6.0, wy * 6.0) - 0.5) * lod
+        mr = 1.0 + 0.2 * (n1 - 0.5)
+    elif mat == MAT_ROOF:
+        m = 0.88 + 0.16 * _t0(tex, wx * 0.5 + 3.0, wy * 0.5)
+    return mr * m, mg * m, mb * m, f, xr, xg, xb
+
+
+def noise_tiles(seed: int) -> np.ndarray:
+    """(2, TEX_SIZE, TEX_SIZE) uint8 noise tiles of a texture seed: white noise, and smooth
+    noise (smoothstep upsampling of a SMOOTH_FEATURE-times coarser white noise, wrapping), both 0..255."""
+    rng = np.random.default_rng(seed)
+    white = rng.random((TEX_SIZE, TEX_SIZE))
+    coarse = rng.random((TEX_SIZE // SMOOTH_FEATURE, TEX_SIZE // SMOOTH_FEATURE))
+    k = (np.arange(TEX_SIZE) + 0.5) / SMOOTH_FEATURE - 0.5
+    i0 = np.floor(k).astype(int)
+    t = k - i0
+    t = t * t * (3.0 - 2.0 * t)
+    n = TEX_SIZE // SMOOTH_FEATURE
+    a0, a1 = i0 % n, (i0 + 1) % n
+    rows = coarse[a0] * (1 - t)[:, None] + coarse[a1] * t[:, None]
+    smooth = rows[:, a0] * (1 - t)[None, :] + rows[:, a1] * t[None, :]
+    return np.ascontiguousarray(np.clip(np.stack([white, smooth]) * 256.0, 0, 255).astype(np.uint8))
+
+
+def facade_tile(seed: int) -> np.ndarray:
+    """(FLOORS·T, COLUMNS·T, 3) uint8 colour multipliers ×100 of a wrapping facade pattern (T = FACADE_TEXELS).
+
+    Storey 0 is the ground floor: doors (dark brown) in some columns, shop
+    windows in the others; upper storeys have one window per column (dark
+    blue glass, brightness varying per window); a darker band marks each
+    floor; the wall itself carries a faint panel noise. Deterministic from ``seed``.
+    """
+    rng = np.random.default_rng(seed + 1_000_003)
+    t = FACADE_TEXELS
+    v, u = np.mgrid[0:FACADE_FLOORS * t, 0:FACADE_COLUMNS * t]
+    floor = v // t
+    col = u // t
+    rz = ((v % t) + 0.5) / t * FLOOR_HEIGHT  # [m] above the storey's floor
+    rt = ((u % t) + 0.5) / t * WINDOW_PITCH  # [m] along the column
+    panel = rng.random((FACADE_FLOORS * 4, FACADE_COLUMNS * 2))[v * 4 // t, u * 2 // t]
+    m = (0.93 + 0.1 * panel) * np.where(rz < 0.18, 0.8, 1.0)
+    mult = np.repeat(m[..., None], 3, axis=2)
+    door_col = rng.random(FACADE_COLUMNS) < 0.35
+    lit = 0.1 * rng.random((FACADE_FLOORS, FACADE_COLUMNS))[floor, col]
+    ground = floor == 0
+    door = ground & door_col[col] & (rt > 0.9) & (rt < 2.1) & (rz < 2.4)
+    shop = ground & ~door_col[col] & (rt > 0.35) & (rt < 2.65) & (rz > 0.6) & (rz < 2.7)
+    win = ~ground & (rt > 0.8) & (rt < 2.2) & (rz > 0.9) & (rz < 2.6)
+    for mask, rgb in ((door, (0.45, 0.32, 0.24)), (shop, (0.36, 0.44, 0.56))):
+        mult[mask] = rgb
+    mult[win] = np.stack([0.3 + lit, 0.38 + lit, 0.5 + lit], axis=-1)[win]
+    return np.ascontiguousarray(np.clip(np.round(mult * 100.0), 0, 255).astype(np.uint8))
+
+
+@njit(cache=True)
+def box_shadow_map(casters, sun, grid, x0, y0, res):
+    """Mark the cells of ``grid`` (ny, nx) uint8 in the ground shadow of oriented boxes.
+
+    casters: (K, 7) [cx, cy, z0, length, width, height, yaw] [m, rad]; a box
+    shades the ground at its base height. ``sun``: unit vector towards the sun.
+    Cell (iy, ix) has its centre at (x0 + (ix + .5) res, y0 + (iy + .5) res).
+    """
+    if sun[2] <= 0.02:
+        return
+    ny, nx = grid.shape
+    kx = -sun[0] / sun[2]
+    ky = -sun[1] / sun[2]
+    for b in range(casters.shape[0]):
+        h = casters[b, 5]
+        ox = kx * h
+        oy = ky * h
+        ol = math.sqrt(ox * ox + oy * oy)
+        if ol > MAX_SHADOW_LENGTH:
+            ox *= MAX_SHADOW_LENGTH / ol
+            oy *= MAX_SHADOW_LENGTH / ol
+        cx, cy = casters[b, 0], casters[b, 1]
+        hl = 0.5 * casters[b, 3]
+        hw = 0.5 * casters[b, 4]
+        c = math.cos(casters[b, 6])
+        s = math.sin(casters[b, 6])
+        ext = abs(c) * hl + abs(s) * hw
+        eyt = abs(s) * hl + abs(c) * hw
+        bx0 = min(cx, cx + ox) - ext
+        bx1 = max(cx, cx + ox) + ext
+        by0 = min(cy, cy + oy) - eyt
+        by1 = max(cy, cy + oy) + eyt
+        i0 = max(0, int(math.floor((bx0 - x0) / res)))
+        i1 = min(nx - 1, int(math.floor((bx1 - x0) / res)))
+        j0 = max(0, int(math.floor((by0 - y0) / res)))
+        j1 = min(ny - 1, int(math.floor((by1 - y0) / res)))
+        ou = c * ox + s * oy
+        ov = -s * ox + c * oy
+        for j in range(j0, j1 + 1):
+            qy = y0 + (j + 0.5) * res - cy
+            for i in range(i0, i1 + 1):
+                qx = x0 + (i + 0.5) * res - cx
+                u = c * qx + s * qy
+                v = -s * qx + c * qy
+                # does the segment (u, v) - t (ou, ov), t in [0, 1], meet |u| <= hl, |v| <= hw?
+                t0 = 0.0
+                t1 = 1.0
+                if ou == 0.0:
+                    if abs(u) > hl:
+                        continue
+                else:
+                    ta = (u - hl) / ou
+                    tb = (u + hl) / ou
+                    t0 = max(t0, min(ta, tb))
+                    t1 = min(t1, max(ta, tb))
+                if ov == 0.0:
+                    if abs(v) > hw:
+                        continue
+                else:
+                    ta = (v - hw) / ov
+                    tb = (v + hw) / ov
+                    t0 = max(t0, min(ta, tb))
+                    t1 = min(t1, max(ta, tb))
+                if t0 <= t1:
+                    grid[j, i] = 1
+
+
+@njit(cache=True)
+def prism_shadow_map(tris, tops, sun, grid, x0, y0, res):
+    """Mark the cells of ``grid`` in the ground shadow of vertical prisms over triangles.
+
+    tris: (K, 3, 2) footprints [m]; tops: (K,) prism heights above the ground
+    [m] (the prisms stand on z = 0, e.g. buildings under their roof faces).
+    """
+    if sun[2] <= 0.02:
+        return
+    ny, nx = grid.shape
+    kx = -sun[0] / sun[2]
+    ky = -sun[1] / sun[2]
+    for b in range(tris.shape[0]):
+        ox = kx * tops[b]
+        oy = ky * tops[b]
+        ol = math.sqrt(ox * ox + oy * oy)
+        if ol > MAX_SHADOW_LENGTH:
+            ox *= MAX_SHADOW_LENGTH / ol
+            oy *= MAX_SHADOW_LENGTH / ol
+        ax, ay = tris[b, 0, 0], tris[b, 0, 1]
+        bx, by = tris[b, 1, 0], tris[b, 1, 1]
+        cx, cy = tris[b, 2, 0], tris[b, 2, 1]
+        orient = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+        if orient == 0.0:
+            continue
+        sg = 1.0 if orient > 0 else -1.0
+        lo_x = min(ax, min(bx, cx))
+        hi_x = max(ax, max(bx, cx))
+        lo_y = min(ay, min(by, cy))
+        hi_y = max(ay, max(by, cy))
+        i0 = max(0, int(math.floor((min(lo_x, lo_x + ox) - x0) / res)))
+        i1 = min(nx - 1, int(math.floor((max(hi_x, hi_x + ox) - x0) / res)))
+        j0 = max(0, int(math.floor((min(lo_y, lo_y + oy) - y0) / res)))
+        j1 = min(ny - 1, int(math.floor((max(hi_y, hi_y + oy) - y0) / res)))
+        for j in range(j0, j1 + 1):
+            qy = y0 + (j + 0.5) * res
+            for i in range(i0, i1 + 1):
+                qx = x0 + (i + 0.5) * res
+                if grid[j, i]:
+                    continue
+                # P(t) = q - t o, t in [0, 1] inside the triangle: three half planes linear in t
+                t0 = 0.0
+                t1 = 1.0
+                for e in range(3):
+                    if e == 0:
+                        px, py, rx, ry = ax, ay, bx, by
+                    elif e == 1:
+                        px, py, rx, ry = bx, by, cx, cy
+                    else:
+                        px, py, rx, ry = cx, cy, ax, ay
+                    ex = rx - px
+                    ey = ry - py
+                    e0 = sg * (ex * (qy - py) - ey * (qx - px))
+                    e1 = sg * (ex * oy - ey * ox)  # e(t) = e0 - t e1 >= 0
+                    if e1 == 0.0:
+                        if e0 < 0.0:
+                            t0 = 2.0
+                            break
+                    elif e1 > 0.0:
+                        t1 = min(t1, e0 / e1)
+                    else:
+                        t0 = max(t0, e0 / e1)
+                if t0 <= t1:
+                    grid[j, i] = 1
+
+
+@njit(cache=True, inline="always")
+def _unpack(pk):
+    return (np.float64((pk >> np.uint32(16)) & np.uint32(255)), np.float64((pk >> np.uint32(8)) & np.uint32(255)),
+            np.float64(pk & np.uint32(255)))
+
+
+@njit(cache=True, inline="always")
+def _pack(r, g, b):
+    r = min(255.0, max(0.0, r))
+    g = min(255.0, max(0.0, g))
+    b = min(255.0, max(0.0, b))
+    return (np.uint32(b + 0.5) | (np.uint32(g + 0.5) << np.uint32(8)) | (np.uint32(r + 0.5) << np.uint32(16))
+            | np.uint32(0xFF000000))
+
+
+@njit(cache=True)
+def _antialias(img, kbuf, scratch):
+    """Soften colour edges where the visible triangle changes (rgb only; depth and tags untouched)."""
+    h, w = img.shape
+    scratch[:, :] = img
+    for j in range(1, h - 1):
+        for i in range(1, w - 1):
+            k = kbuf[j, i]
+            if k == kbuf[j, i + 1] and k == kbuf[j, i - 1] and k == kbuf[j + 1, i] and k == kbuf[j - 1, i]:
+                continue
+            r, g, b = _unpack(scratch[j, i])
+            r *= 4.0
+            g *= 4.0
+            b *= 4.0
+            for dj, di in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+                r2, g2, b2 = _unpack(scratch[j + dj, i + di])
+                r += r2
+                g += g2
+                b += b2
+            img[j, i] = _pack(r * 0.125, g * 0.125, b * 0.125)
+
+
+@njit(cache=True)
+def _rain(img, rain, seed):
+    """Falling-rain streaks: a share of the columns gets short light dashes (deterministic)."""
+    h, w = img.shape
+    for i in range(w):
+        hc = _h(np.int64(i), 911, seed + 17)
+        if hc >= 0.12 * rain:
+            continue
+        off = np.int64(hc * 1e5)
+        for j in range(h):
+            if _h(np.int64(i), (j + off) // 9, seed + 18) < 0.4:
+                r, g, b = _unpack(img[j, i])
+                img[j, i] = _pack(r + (235.0 - r) * 0.22, g + (235.0 - g) * 0.22, b + (240.0 - b) * 0.22)
+
+
+@njit(cache=True)
+def _surface_pass(img, kbuf, wbuf, tri_mat, fn, px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22,
+                  fx, fy, cx, cy, tex, ftile, light, use_static, smap, smap_x0, smap_y0, smap_res,
+                  use_dyn, dmap, dyn_x0, dyn_y0):
+    """Detailed look, per pixel of one camera: procedural textures, ground shadows, then fog.
+
+    The surface point of a pixel is rebuilt from its planar depth and ray;
+    static faces carry a material (``tri_mat``), boxes none.
+    """
+    h, w = img.shape
+    shadow_f = light[21]
+    fog_d = light[14]
+    fog_m = light[15]
+    hz_r, hz_g, hz_b = light[11], light[12], light[13]
+    smy, smx = smap.shape
+    inv_sres = 1.0 / smap_res
+    inv_dres = 1.0 / DYN_SHADOW_RES
+    # the texture is evaluated once per 2x2 pixel block and face: at its first pixel on that face
+    nb = (w + 1) >> 1
+    c_key = np.full(nb, -1, np.int32)
+    c_val = np.empty((nb, 7), np.float64)
+    c_in = np.zeros(nb, np.uint32)  # the block's first (untextured) colour and its textured result:
+    c_out = np.zeros(nb, np.uint32)  # faces are flat-shaded, so without fog a match reuses the result
+    for j in range(h):
+        if (j & 1) == 0:
+            c_key[:] = -1
+        bq = -(j + 0.5 - cy) / fy
+        rdx0 = r00 + r02 * bq
+        rdy0 = r10 + r12 * bq
+        rdz0 = r20 + r22 * bq
+        for i in range(w):
+            key = kbuf[j, i]
+            if key < 0:
+                continue
+            tid = key & 0xFFFFFF
+            mat = tri_mat[tid]
+            if mat == MAT_NONE and fog_d <= 0.0:
+                continue
+            base = img[j, i]
+            blk = i >> 1
+            if fog_d <= 0.0 and c_key[blk] == key and c_in[blk] == base:
+                img[j, i] = c_out[blk]
+                continue
+            d = 1.0 / np.float64(wbuf[j, i])
+            if d > TEXTURE_RANGE and mat != MAT_FACADE and mat != MAT_GLASS:
+                mat = MAT_NONE  # fine texture is sub-pixel there; facades keep their windows
+                if fog_d <= 0.0:
+                    continue
+            cr, cg, cb = _unpack(base)
+            first = False
+            if mat != MAT_NONE:
+                if c_key[blk] == key:
+                    mr, mg, mb = c_val[blk, 0], c_val[blk, 1], c_val[blk, 2]
+                    fm, xr, xg, xb = c_val[blk, 3], c_val[blk, 4], c_val[blk, 5], c_val[blk, 6]
+                else:
+                    a = (i + 0.5 - cx) / fx
+                    wx = px + d * (rdx0 + r01 * a)
+                    wy = py + d * (rdy0 + r11 * a)
+                    wz = pz + d * (rdz0 + r21 * a)
+                    nx = ny = 0.0
+                    if mat == MAT_KERB or mat == MAT_FACADE or mat == MAT_GLASS:
+                        nx = fn[tid, 0]
+                        ny = fn[tid, 1]
+                    mr, mg, mb, fm, xr, xg, xb = _texture(mat, wx, wy, wz, nx, ny, d, tex, ftile, light)
+                    if mat == MAT_ASPHALT or mat == MAT_MARKING or mat == MAT_PAVEMENT or mat == MAT_GRASS:
+                        shaded = False
+                        if use_static:
+                            u = (wx - smap_x0) * inv_sres
+                            v = (wy - smap_y0) * inv_sres
+                            if 0.0 <= u < smx and 0.0 <= v < smy:
+                                shaded = smap[np.int64(v), np.int64(u)] != 0
+                        if use_dyn and not shaded:
+                            u = (wx - dyn_x0) * inv_dres
+                            v = (wy - dyn_y0) * inv_dres
+                            if 0.0 <= u < DYN_SHADOW_CELLS and 0.0 <= v < DYN_SHADOW_CELLS:
+                                shaded = dmap[np.int64(v), np.int64(u)] != 0
+                        if shaded:
+                            mr *= shadow_f
+                            mg *= shadow_f
+                            mb *= shadow_f
+                    if c_key[blk] < 0:
+                        first = True
+                        c_key[blk] = key
+                        c_in[blk] = base
+                        c_val[blk, 0] = mr
+                        c_val[blk, 1] = mg
+                        c_val[blk, 2] = mb
+                        c_val[blk, 3] = fm
+                        c_val[blk, 4] = xr
+                        c_val[blk, 5] = xg
+                        c_val[blk, 6] = xb
+                g1 = 1.0 - fm
+                cr = cr * mr * g1 + xr * fm
+                cg = cg * mg * g1 + xg * fm
+                cb = cb * mb * g1 + xb * fm
+            if fog_d > 0.0:
+                fg = fog_m * d / (d + fog_d)
+                cr += (hz_r - cr) * fg
+                cg += (hz_g - cg) * fg
+                cb += (hz_b - cb) * fg
+            out = _pack(cr, cg, cb)
+            img[j, i] = out
+            if first:
+                c_out[blk] = out
+
+
 @njit(cache=True)
 def render_views(
     fv, fn, falb, fsem, flay,
@@ -403,6 +866,8 @@ def render_views(
     light, view_range, near, decal_tol, occlusion,
     out_bgra32, out_depth, out_sem,
     wbuf, kbuf, tile_minw, tile_dirty, tri_pk, tri_sem,
+    detail, fmat, box_emit, tex_seed, tex, ftile, antialias,
+    smap, smap_x0, smap_y0, smap_res, casters, dmap, tri_mat, aa_buf,
 ):
     """Render C cameras (same resolution and intrinsics) of a mesh + boxes.
 
@@ -435,6 +900,17 @@ def render_views(
         wbuf (H, W) float32, kbuf (H, W) int32, tile_minw (TH, TW) float32,
         tile_dirty (TH, TW) uint8, tri_pk (F + 12 N,) uint32 and tri_sem
         (F + 12 N,) uint8: scratch.
+        detail: the detailed look: procedural textures by ``fmat`` (F,) uint8
+            material, lit (unshaded) boxes where ``box_emit`` (N,) uint8 is set,
+            ground shadows from the static map ``smap`` (SY, SX) uint8 (cell
+            ``smap_res`` m, origin ``smap_x0, smap_y0``) and from ``casters``
+            (K, 7) boxes drawn into the scratch ``dmap`` (DYN_SHADOW_CELLS²
+            uint8), rain streaks; ``tex`` and ``ftile`` the noise and facade
+            tiles of :func:`noise_tiles` and :func:`facade_tile`
+            (``tex_seed`` seeds the rain streaks); scratch
+            ``tri_mat`` (F + 12 N,) uint8.
+        antialias: soften colour edges (scratch ``aa_buf`` (H, W) uint32).
+        The flat look (``detail`` False, no antialias) is the original box world.
     """
     n_faces = fv.shape[0]
     n_boxes = boxes.shape[0]
@@ -457,6 +933,21 @@ def render_views(
     for b in range(n_boxes):
         for k in range(12):
             tri_sem[n_faces + 12 * b + k] = box_sem[b]
+            if detail:
+                tri_mat[n_faces + 12 * b + k] = MAT_NONE
+    shadow_f = light[21]
+    sun = light[0:3]
+    use_dyn = False
+    dyn_x0 = 0.0
+    dyn_y0 = 0.0
+    if detail and shadow_f < 1.0 and casters.shape[0] > 0 and n_cams > 0:
+        use_dyn = True
+        dyn_x0 = cams[0, 0] - 0.5 * DYN_SHADOW_CELLS * DYN_SHADOW_RES
+        dyn_y0 = cams[0, 1] - 0.5 * DYN_SHADOW_CELLS * DYN_SHADOW_RES
+        dmap[:, :] = 0
+        box_shadow_map(casters, sun, dmap, dyn_x0, dyn_y0, DYN_SHADOW_RES)
+    use_static = detail and shadow_f < 1.0 and smap.shape[0] > 1
+    seed = np.int64(tex_seed)
     rc = cell * 0.7071067811865476
     max_cells = (int(2.0 * view_range / cell) + 3) ** 2
     cell_ids = np.empty(max_cells, np.int64)
@@ -513,8 +1004,11 @@ def render_views(
                 if (nwx * (px - corners[bi, ka, 0]) + nwy * (py - corners[bi, ka, 1])
                         + nwz * (pz - corners[bi, ka, 2])) <= 0.0:
                     continue
-                pk = _shade(nwx, nwy, nwz, corners[bi, ka, 0], corners[bi, ka, 1], corners[bi, ka, 2],
-                            px, py, pz, box_alb[bi, 0], box_alb[bi, 1], box_alb[bi, 2], light)
+                if detail and box_emit[bi]:
+                    pk = _pack(box_alb[bi, 0], box_alb[bi, 1], box_alb[bi, 2])
+                else:
+                    pk = _shade(nwx, nwy, nwz, corners[bi, ka, 0], corners[bi, ka, 1], corners[bi, ka, 2],
+                                px, py, pz, box_alb[bi, 0], box_alb[bi, 1], box_alb[bi, 2], light)
                 x0, y0, z0 = _to_cam(corners[bi, ka, 0], corners[bi, ka, 1], corners[bi, ka, 2],
                                      px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
                 for t in range(2):
@@ -583,6 +1077,8 @@ def render_views(
                     tri_pk[f] = _shade(fn[f, 0], fn[f, 1], fn[f, 2], fv[f, 0, 0], fv[f, 0, 1], fv[f, 0, 2],
                                        px, py, pz, falb[f, 0], falb[f, 1], falb[f, 2], light)
                     tri_sem[f] = fsem[f]
+                    if detail:
+                        tri_mat[f] = fmat[f]
         # resolve: colour / sky, depth, semantics
         for j in range(height):
             bq = -(j + 0.5 - cy) / fy
@@ -600,7 +1096,7 @@ def render_views(
                     tid = key & 0xFFFFFF
                     d = np.float32(1.0) / wbuf[j, i]
                     pk = tri_pk[tid]
-                    if fog_d > 0.0:
+                    if fog_d > 0.0 and not detail:  # the detailed look fogs after texturing
                         fg = fog_m * d / (d + fog_d)
                         cb = np.float64(pk & np.uint32(255))
                         cg = np.float64((pk >> np.uint32(8)) & np.uint32(255))
@@ -613,3 +1109,12 @@ def render_views(
                     out_bgra32[c, j, i] = pk
                     out_depth[c, j, i] = min(d, np.float32(FAR_PLANE))
                     out_sem[c, j, i] = tri_sem[tid]
+        if detail:
+            _surface_pass(out_bgra32[c], kbuf, wbuf, tri_mat, fn, px, py, pz, r00, r01, r02, r10, r11, r12,
+                          r20, r21, r22, fx, fy, cx, cy, tex, ftile, light, use_static, smap, smap_x0, smap_y0,
+                          smap_res,
+                          use_dyn, dmap, dyn_x0, dyn_y0)
+        if antialias:
+            _antialias(out_bgra32[c], kbuf, aa_buf)
+        if detail and light[20] > 0.0:
+            _rain(out_bgra32[c], light[20], seed)

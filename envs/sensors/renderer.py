@@ -12,6 +12,13 @@ Pixel (i, j) (column i, row j) samples the ray through its centre
 cx = W/2, cy = H/2, as a GPU rasteriser does; planar depth at row j of a
 level camera at height h over flat ground is h·fy / (j + 0.5 − cy).
 
+Two looks (``appearance``): ``"detailed"`` (default) draws shaped actors
+(:mod:`~letfuser_bench.envs.sensors.shapes`), procedural surface textures
+seeded by ``PreparedScene(texture_seed=...)``, ground shadows of buildings,
+trees and actors, lit lamps and rain; ``"flat"`` is the original flat-shaded
+box world. Depth and semantics follow the same rules in both looks (tags per
+object class); ``antialias`` softens colour edges only.
+
 Not thread-safe: a :class:`PreparedScene` and a :class:`CameraRenderer` hold
 scratch buffers; use one per worker process.
 """
@@ -23,12 +30,41 @@ from typing import Protocol
 
 import numpy as np
 
+from letfuser_bench.envs.sensors import raster
 from letfuser_bench.envs.sensors.lighting import DEFAULT_LIGHTING, Lighting
 from letfuser_bench.envs.sensors.raster import FAR_PLANE, MAX_LAYER, MAX_TRIANGLES, TILE_SHIFT, render_views
+from letfuser_bench.envs.sensors.shapes import SHAPE_LOD_DISTANCE, expand_shapes
 from letfuser_bench.envs.sensors.transforms import Mount, pinhole_intrinsics, sensor_world_pose
-from letfuser_bench.envs.world.geometry import BoxSet, Mesh
+from letfuser_bench.envs.world.geometry import BoxSet, Mesh, Tag
 
-__all__ = ["PreparedScene", "CameraRenderer", "RenderOutput", "Pose", "FAR_PLANE"]
+__all__ = ["PreparedScene", "CameraRenderer", "RenderOutput", "Pose", "FAR_PLANE", "APPEARANCES",
+           "face_materials"]
+
+APPEARANCES: tuple[str, ...] = ("detailed", "flat")
+#: the look of renderers built without an explicit ``appearance`` (benchmarks switch it to time the flat look)
+DEFAULT_APPEARANCE: str = "detailed"
+STATIC_SHADOW_RES: float = 0.5  #: [m] cell of the per-lighting building / tree shadow map
+SHADOW_CASTER_MIN_Z: float = 1.0  #: [m] roof and canopy faces above this cast ground shadows
+_CACHED_SHADOW_MAPS = 4
+
+
+def face_materials(semantic: np.ndarray, normal_z: np.ndarray, layer: np.ndarray) -> np.ndarray:
+    """(F,) uint8 procedural-texture material of faces from their tag, |normal z| and decal layer."""
+    sem = np.asarray(semantic, np.uint8)
+    up = np.abs(np.asarray(normal_z)) > 0.7
+    wall = np.abs(np.asarray(normal_z)) < 0.3
+    mat = np.zeros(sem.shape, np.uint8)
+    mat[sem == Tag.ROAD] = raster.MAT_ASPHALT
+    mat[sem == Tag.ROADLINE] = raster.MAT_MARKING
+    mat[(sem == Tag.SIDEWALK) & up] = raster.MAT_PAVEMENT
+    mat[(sem == Tag.SIDEWALK) & ~up] = raster.MAT_KERB
+    bld = sem == Tag.BUILDING
+    mat[bld & wall] = raster.MAT_FACADE
+    mat[bld & up] = raster.MAT_ROOF
+    mat[bld & (np.asarray(layer) > 0)] = raster.MAT_GLASS
+    mat[sem == Tag.VEGETATION] = raster.MAT_FOLIAGE
+    mat[(sem == Tag.TERRAIN) | (sem == Tag.GROUND)] = raster.MAT_GRASS
+    return mat
 
 
 class Pose(Protocol):
@@ -57,9 +93,11 @@ class PreparedScene:
     Args:
         mesh: the static world (world frame, metres).
         cell_size: grid cell edge [m]; 10–25 m suits towns.
+        texture_seed: seed of the procedural textures of the detailed look
+            (same seed, same pixels).
     """
 
-    def __init__(self, mesh: Mesh, cell_size: float = 16.0) -> None:
+    def __init__(self, mesh: Mesh, cell_size: float = 16.0, texture_seed: int = 0) -> None:
         if cell_size <= 0:
             raise ValueError(f"cell_size must be > 0, got {cell_size}")
         self.mesh = mesh
@@ -123,6 +161,40 @@ class PreparedScene:
                     self.cell_bounds[owners, 2 * k + 1] = np.maximum.reduceat(fmax[:, k], runs)
         self._stamp = np.zeros(max(n, 1), np.int32)
         self._next_stamp = 1
+        self.texture_seed = int(texture_seed) & 0x7FFFFFFF
+        self.fmat = np.ascontiguousarray(face_materials(self.fsem, self.fn[:, 2], self.flay))
+        self.noise = raster.noise_tiles(self.texture_seed)
+        self.facade = raster.facade_tile(self.texture_seed)
+        # ground-shadow casters: roofs and canopy tops, standing on the ground
+        cast = ((self.fsem == Tag.BUILDING) | (self.fsem == Tag.VEGETATION)) & (np.abs(self.fn[:, 2]) > 0.9)
+        cast &= (self.flay == 0) & (fv[:, :, 2].max(axis=1) > SHADOW_CASTER_MIN_Z) if n else cast
+        self._caster_tris = np.ascontiguousarray(fv[cast][:, :, :2]) if n else np.zeros((0, 3, 2))
+        self._caster_tops = np.ascontiguousarray(fv[cast][:, :, 2].max(axis=1)) if n else np.zeros(0)
+        self._shadow_maps: dict[tuple[float, ...], tuple[np.ndarray, float, float]] = {}
+
+    def shadow_map(self, lighting: Lighting) -> tuple[np.ndarray, float, float, float]:
+        """(grid (SY, SX) uint8, x0, y0, cell [m]) of the ground in the shadow of roofs and canopies.
+
+        Built once per sun direction (about 10–50 ms for a town) and cached.
+        """
+        sun = lighting.sun_direction()
+        key = tuple(np.round(sun, 9))
+        if key not in self._shadow_maps:
+            if self._caster_tris.shape[0] == 0 or sun[2] <= 0.02:
+                grid, x0, y0 = np.zeros((1, 1), np.uint8), 0.0, 0.0
+            else:
+                pad = raster.MAX_SHADOW_LENGTH + 1.0
+                lo = self._caster_tris.reshape(-1, 2).min(axis=0) - pad
+                hi = self._caster_tris.reshape(-1, 2).max(axis=0) + pad
+                shape = tuple(np.ceil((hi - lo) / STATIC_SHADOW_RES).astype(int)[::-1])
+                grid = np.zeros(shape, np.uint8)
+                x0, y0 = float(lo[0]), float(lo[1])
+                raster.prism_shadow_map(self._caster_tris, self._caster_tops, sun, grid, x0, y0, STATIC_SHADOW_RES)
+            if len(self._shadow_maps) >= _CACHED_SHADOW_MAPS:
+                self._shadow_maps.pop(next(iter(self._shadow_maps)))
+            self._shadow_maps[key] = (grid, x0, y0)
+        grid, x0, y0 = self._shadow_maps[key]
+        return grid, x0, y0, STATIC_SHADOW_RES
 
     def _bucket(self, lo: np.ndarray, hi: np.ndarray, big: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """CSR lists of the faces overlapping each cell: big faces first, then small ones.
@@ -213,6 +285,10 @@ class CameraRenderer:
             higher decal layer wins over a coplanar lower one.
         occlusion_culling: skip cells and faces hidden behind what is already
             drawn (conservative: the images are identical either way).
+        appearance: ``"detailed"`` (shaped actors, textures, shadows, lit
+            lamps, rain) or ``"flat"`` (the original box world); None:
+            :data:`DEFAULT_APPEARANCE`.
+        antialias: soften colour edges (rgb only).
     """
 
     def __init__(
@@ -225,6 +301,8 @@ class CameraRenderer:
         near: float = 0.1,
         decal_tolerance: float = 1e-4,
         occlusion_culling: bool = True,
+        appearance: str | None = None,
+        antialias: bool = False,
     ) -> None:
         if not (1 <= width <= 4096 and 1 <= height <= 4096):
             raise ValueError(f"resolution {width}x{height} outside 1..4096")
@@ -237,6 +315,15 @@ class CameraRenderer:
         self.near = float(near)
         self.decal_tolerance = float(decal_tolerance)
         self.occlusion_culling = bool(occlusion_culling)
+        appearance = DEFAULT_APPEARANCE if appearance is None else appearance
+        if appearance not in APPEARANCES:
+            raise ValueError(f"appearance {appearance!r} unknown; use one of {', '.join(APPEARANCES)}")
+        self.appearance = appearance
+        self.antialias = bool(antialias)
+        self._dmap = np.zeros((raster.DYN_SHADOW_CELLS, raster.DYN_SHADOW_CELLS) if appearance == "detailed"
+                              else (1, 1), np.uint8)
+        self._aa_buf = np.empty((self.height, self.width) if antialias else (1, 1), np.uint32)
+        self._no_smap = np.zeros((1, 1), np.uint8)
         self._wbuf = np.empty((self.height, self.width), np.float32)
         self._kbuf = np.empty((self.height, self.width), np.int32)
         t = (1 << TILE_SHIFT) - 1
@@ -248,6 +335,7 @@ class CameraRenderer:
     def _alloc_tri(self, n: int) -> None:
         self._tri_pk = np.zeros(n, np.uint32)
         self._tri_sem = np.zeros(n, np.uint8)
+        self._tri_mat = np.zeros(n, np.uint8)
 
     @property
     def intrinsics(self) -> np.ndarray:
@@ -278,12 +366,25 @@ class CameraRenderer:
         n = positions.shape[0]
         cams = np.ascontiguousarray(np.concatenate([positions, rotations.reshape(n, 9)], axis=1))
         pb, bsem, balb = pack_boxes(boxes)
+        detail = self.appearance == "detailed"
+        lt = lighting or DEFAULT_LIGHTING
+        if detail and boxes is not None and len(boxes):
+            parts = expand_shapes(pb, bsem, balb, boxes.shape, boxes.variant, boxes.phase, boxes.full_height,
+                                  float(positions[:, 0].mean()), float(positions[:, 1].mean()), SHAPE_LOD_DISTANCE)
+            pb, bsem, balb, emit, casters = (np.ascontiguousarray(a) for a in parts)
+        else:
+            emit = np.zeros(pb.shape[0], np.uint8)
+            casters = np.zeros((0, 7))
+        if detail and lt.shadow > 0.0:
+            smap, sx0, sy0, sres = self.scene.shadow_map(lt)
+        else:
+            smap, sx0, sy0, sres = self._no_smap, 0.0, 0.0, 1.0
         need = self.scene.n_faces + 12 * pb.shape[0]
         if need >= MAX_TRIANGLES:
             raise ValueError(f"too many boxes: {pb.shape[0]}")
         if self._tri_pk.shape[0] < need:
             self._alloc_tri(need + 12 * 256)
-        light = (lighting or DEFAULT_LIGHTING).packed()
+        light = lt.packed()
         h, w = self.height, self.width
         bgra = np.empty((n, h, w, 4), np.uint8)
         depth = np.empty((n, h, w), np.float32)
@@ -299,6 +400,8 @@ class CameraRenderer:
             light, self.view_range, self.near, self.decal_tolerance, self.occlusion_culling,
             bgra.view(np.uint32).reshape(n, h, w), depth, sem,
             self._wbuf, self._kbuf, self._tile_minw, self._tile_dirty, self._tri_pk, self._tri_sem,
+            detail, s.fmat, emit, s.texture_seed, s.noise, s.facade, self.antialias,
+            smap, sx0, sy0, sres, casters, self._dmap, self._tri_mat, self._aa_buf,
         )
         return RenderOutput(bgra, depth, sem)
 

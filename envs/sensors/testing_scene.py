@@ -22,7 +22,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from letfuser_bench.envs.world.geometry import BoxSet, Mesh, MeshBuilder
+from letfuser_bench.envs.world.geometry import (
+    SHAPE_BOX,
+    SHAPE_CYCLIST,
+    SHAPE_PEDESTRIAN,
+    SHAPE_VEHICLE,
+    BoxSet,
+    Mesh,
+    MeshBuilder,
+)
 from letfuser_bench.envs.world.semantics import Tag
 
 __all__ = ["TestTown", "EgoPose", "make_test_town", "add_ground_grid", "box_set"]
@@ -338,6 +346,7 @@ def make_test_town(
 
 def _dynamic_boxes(rng, blocks, pitch, ego, n_vehicles, n_pedestrians, n_cyclists, radius, lights) -> BoxSet:
     rows: list[tuple] = []  # cx, cy, z0, length, width, height, yaw, tag, r, g, b
+    shapes: list[int] = []  # BoxSet.shape per row: actors are drawn shaped in the detailed look
     slots = _lane_slots(blocks, pitch)
     placed: list[tuple[float, float]] = [(ego.x, ego.y)]
     kinds = [(4.6, 1.9, 1.5), (4.2, 1.8, 1.45), (5.4, 2.1, 2.2), (8.5, 2.5, 3.3), (3.8, 1.7, 1.5)]
@@ -356,6 +365,7 @@ def _dynamic_boxes(rng, blocks, pitch, ego, n_vehicles, n_pedestrians, n_cyclist
         # along-y streets: +direction (south, +y) keeps to the right = west (-x)
         col = rng.integers(20, 235, 3)
         rows.append((x, y, 0.0, ln, wd, ht, yaw, Tag.VEHICLE, *col))
+        shapes.append(SHAPE_VEHICLE)
         placed.append((x, y))
     # pedestrians on the sidewalks, cyclists at the lane edge
     tries = 0
@@ -373,6 +383,7 @@ def _dynamic_boxes(rng, blocks, pitch, ego, n_vehicles, n_pedestrians, n_cyclist
         col = rng.integers(30, 220, 3)
         rows.append((x, y, KERB, 0.45, 0.5, float(rng.uniform(1.55, 1.9)), float(rng.uniform(-np.pi, np.pi)),
                      Tag.PEDESTRIAN, *col))
+        shapes.append(SHAPE_PEDESTRIAN)
         n_ped += 1
     tries = 0
     n_cyc = 0
@@ -388,15 +399,19 @@ def _dynamic_boxes(rng, blocks, pitch, ego, n_vehicles, n_pedestrians, n_cyclist
             continue
         yaw = (0.0 if direction > 0 else math.pi) if along_x else (math.pi / 2 if direction > 0 else -math.pi / 2)
         rows.append((x, y, 0.0, 1.8, 0.6, 1.75, yaw, Tag.VEHICLE, 200, 40, 40))
+        shapes.append(SHAPE_CYCLIST)
         placed.append((x, y))
         n_cyc += 1
     states = [(230, 30, 30), (240, 200, 30), (40, 220, 60)]
     for k, (hx, hy, hz) in enumerate(lights):
         col = states[(k // 4 + k) % 3]
         rows.append((hx, hy, hz + 0.75, 0.37, 0.37, 0.3, 0.0, Tag.TRAFFIC_LIGHT, *col))
+        shapes.append(SHAPE_BOX)
     a = np.array(rows, np.float64).reshape(-1, 11)
     return BoxSet(
         center=a[:, 0:2].copy(), z0=a[:, 2].copy(), length=a[:, 3].copy(), width=a[:, 4].copy(),
         height=a[:, 5].copy(), yaw=a[:, 6].copy(), semantic=a[:, 7].astype(np.uint8),
-        color=a[:, 8:11].astype(np.uint8),
+        color=a[:, 8:11].astype(np.uint8), shape=np.array(shapes, np.uint8),
+        variant=np.arange(len(rows), dtype=np.uint32),
+        phase=(np.arange(len(rows)) * 1.3) % (2 * np.pi),
     )

@@ -24,7 +24,15 @@ import numpy as np
 
 from letfuser_bench.envs.world.semantics import Tag
 
-__all__ = ["Mesh", "MeshBuilder", "BoxSet", "box_corners_2d", "Tag"]
+__all__ = ["Mesh", "MeshBuilder", "BoxSet", "box_corners_2d", "Tag",
+           "SHAPE_BOX", "SHAPE_VEHICLE", "SHAPE_CYCLIST", "SHAPE_PEDESTRIAN", "SHAPE_FLAT_ONLY"]
+
+#: :attr:`BoxSet.shape` codes (how the cameras draw a box).
+SHAPE_BOX: int = 0
+SHAPE_VEHICLE: int = 1
+SHAPE_CYCLIST: int = 2
+SHAPE_PEDESTRIAN: int = 3
+SHAPE_FLAT_ONLY: int = 255
 
 
 @dataclass(frozen=True)
@@ -197,6 +205,17 @@ class BoxSet:
         yaw: (N,) float64 heading [rad].
         semantic: (N,) uint8 CARLA tag.
         color: (N, 3) uint8 RGB albedo.
+        shape: (N,) uint8 appearance of the box in the cameras (optional,
+            default 0): 0 a plain box; :data:`SHAPE_VEHICLE`,
+            :data:`SHAPE_CYCLIST`, :data:`SHAPE_PEDESTRIAN` an actor's
+            envelope that the renderer draws as a shaped body (wheels, glass,
+            limbs, ...); :data:`SHAPE_FLAT_ONLY` a part of an actor whose
+            shaped envelope replaces it (drawn only in the flat look).
+        variant: (N,) uint32 per-actor seed (e.g. its id) choosing the body
+            model and colours deterministically (optional, default 0).
+        phase: (N,) float64 walk / pedal cycle phase [rad] (optional, default 0).
+        full_height: (N,) float64 height of a shaped actor's envelope above
+            ``z0`` [m]; 0 means ``height`` (optional, default 0).
     """
 
     center: np.ndarray
@@ -207,6 +226,18 @@ class BoxSet:
     yaw: np.ndarray
     semantic: np.ndarray
     color: np.ndarray
+    shape: np.ndarray | None = None
+    variant: np.ndarray | None = None
+    phase: np.ndarray | None = None
+    full_height: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        n = int(np.asarray(self.center).reshape(-1, 2).shape[0])
+        self.shape = np.zeros(n, np.uint8) if self.shape is None else np.asarray(self.shape, np.uint8)
+        self.variant = np.zeros(n, np.uint32) if self.variant is None else np.asarray(self.variant, np.uint32)
+        self.phase = np.zeros(n, np.float64) if self.phase is None else np.asarray(self.phase, np.float64)
+        self.full_height = (np.zeros(n, np.float64) if self.full_height is None
+                            else np.asarray(self.full_height, np.float64))
 
     def __len__(self) -> int:
         return int(self.center.shape[0])
@@ -223,7 +254,8 @@ class BoxSet:
             return BoxSet.empty()
         return BoxSet(
             *(np.concatenate([getattr(s, f) for s in sets]) for f in
-              ("center", "z0", "length", "width", "height", "yaw", "semantic", "color"))
+              ("center", "z0", "length", "width", "height", "yaw", "semantic", "color",
+               "shape", "variant", "phase", "full_height"))
         )
 
     def corners_2d(self) -> np.ndarray:

@@ -143,8 +143,9 @@ def test_road_under_the_ego_and_sky_above_the_horizon(ground_scene):
 
 def test_vehicle_class_where_its_rgb_and_depth_edges_are(ground_scene):
     car = box_set([(12.0, 1.0, 0.0, 4.6, 1.9, 1.5, 0.6, Tag.VEHICLE, (200, 30, 30))])
-    with_car = render(ground_scene, [RIG[1]], boxes=car)
-    without = render(ground_scene, [RIG[1]])
+    # the flat look: only the box changes pixels (the detailed look adds its shadow on the road)
+    with_car = render(ground_scene, [RIG[1]], boxes=car, appearance="flat")
+    without = render(ground_scene, [RIG[1]], appearance="flat")
     sem_mask = with_car.semantic[0] == Tag.VEHICLE
     depth_mask = with_car.depth[0] != without.depth[0]
     rgb_mask = np.any(with_car.bgra[0] != without.bgra[0], axis=-1)
