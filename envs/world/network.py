@@ -69,7 +69,9 @@ class StreetPlan:
     """A street between two nodes.
 
     The centreline runs from node ``a`` through ``via`` points to node ``b``;
-    corners at via points are rounded with ``corner_radius`` [m].
+    corners at via points are rounded with ``corner_radius`` [m], unless ``smooth``
+    says the via points already sample a smooth centreline (about a metre apart),
+    which is then followed as it is.
 
     Attributes:
         lanes_ab / lanes_ba: lanes travelling a→b / b→a.
@@ -90,6 +92,7 @@ class StreetPlan:
     corner_radius: float = 30.0
     offset_a: float = 0.0
     offset_b: float = 0.0
+    smooth: bool = False
 
     @property
     def half_width(self) -> float:
@@ -421,7 +424,7 @@ def build_road_graph(nodes: list[NodePlan], streets: list[StreetPlan], ds: float
         arm_a = next(a for a in arms_of[sp.a] if a.street == sp.id and a.end == "a")
         arm_b = next(a for a in arms_of[sp.b] if a.street == sp.id and a.end == "b")
         pts = [arm_a.point] + [np.array(v, np.float64) for v in sp.via] + [arm_b.point]
-        centre = filleted_polyline(pts, sp.corner_radius, ds)
+        centre = resample_polyline(np.array(pts), ds) if sp.smooth else filleted_polyline(pts, sp.corner_radius, ds)
         w = sp.lane_width
         one_way = sp.lanes_ab == 0 or sp.lanes_ba == 0
 

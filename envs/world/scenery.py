@@ -254,7 +254,11 @@ def build_scenery(town) -> Scenery:
         ic = np.vstack([inner, inner[:1]])
         b.add_quad_strip(np.hstack([oc, zz]), np.hstack([ic, zz]), Tag.SIDEWALK, look.sidewalk_color)
         b.add_quad_strip(np.hstack([oc, np.zeros_like(zz)]), np.hstack([oc, zz]), Tag.SIDEWALK, _KERB)
-        b.add_polygon(inner, KERB_HEIGHT, Tag.TERRAIN, _shade(look.terrain_color, 1.08))
+        if blk.frontage is None:
+            b.add_polygon(inner, KERB_HEIGHT, Tag.TERRAIN, _shade(look.terrain_color, 1.08))
+        else:  # a found block may be concave: a fan would spill over the sidewalk
+            verts = np.column_stack([inner, np.full(len(inner), KERB_HEIGHT)])
+            b.add_triangles(verts, triangulate_polygon(inner), Tag.TERRAIN, _shade(look.terrain_color, 1.08))
         _furnish_block(objects, blk, look, rng)
 
     # ---- fences along the outside of the grid, trees outside
@@ -299,6 +303,20 @@ def _add_rails(objects: list[StaticObject], centre: np.ndarray, offsets: list[fl
 
 def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Generator) -> None:
     inner = blk.inner
+    # a grid block is convex and lines its buildings up along ``inner``; a found block along its
+    # frontage polygon, with containment tested against the exact (possibly concave) ``inner``
+    sides = inner if blk.frontage is None else blk.frontage
+    corner_pts = None if blk.frontage is None else _corner_points(blk.frontage)
+
+    def far_from_corners(pos: np.ndarray) -> bool:
+        if corner_pts is None:
+            return _far_from_corners(pos, blk.outline, corner_keep)
+        return bool(np.min(np.linalg.norm(corner_pts - pos, axis=1)) >= corner_keep)
+
+    def inside(corners: np.ndarray) -> bool:
+        if blk.frontage is None:
+            return bool(_inside_convex(inner, corners).all())
+        return bool(_inside_polygon(inner, _rectangle_samples(corners)).all())
     # sidewalk furniture along the loop: trees at the back edge, lamps at the kerb
     loop = blk.walk_loop
     closed = np.vstack([loop, loop[:1]])
@@ -321,21 +339,21 @@ def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Genera
         p = rng.uniform(0, look.tree_spacing)
         while p < blk.loop_length:
             pos, yaw = at(p, 0.5 * SIDEWALK_WIDTH - 0.35)
-            if _far_from_corners(pos, blk.outline, corner_keep):
+            if far_from_corners(pos):
                 objects.append(StaticObject("tree", Tag.VEGETATION, tuple(pos), 0.35, 0.35, yaw, KERB_HEIGHT, 2.6,
                                             _TRUNK))
             p += look.tree_spacing
     p = rng.uniform(0, look.lamp_spacing)
     while p < blk.loop_length:
         pos, yaw = at(p, -(0.5 * SIDEWALK_WIDTH - 0.5))
-        if _far_from_corners(pos, blk.outline, corner_keep):
+        if far_from_corners(pos):
             objects.append(StaticObject("lamp", Tag.POLE, tuple(pos), 0.2, 0.2, yaw, KERB_HEIGHT, 6.5, _POLE))
         p += look.lamp_spacing
     # buildings along each side of the interior, parked cars on some sides
     placed: list[np.ndarray] = []
-    n = len(inner)
+    n = len(sides)
     for k in range(n):
-        a, c = inner[k], inner[(k + 1) % n]
+        a, c = sides[k], sides[(k + 1) % n]
         side = c - a
         length = float(np.linalg.norm(side))
         if length < 12.0:
@@ -350,7 +368,7 @@ def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Genera
                 lot_w, depth = 4.6, 1.9
                 centre = a + t * (pos + 0.5 * lot_w) + nrm * (1.2 + 0.5 * depth)
                 corners = box_corners_2d(centre[None], np.array([lot_w]), np.array([depth]), np.array([yaw]))[0]
-                if _inside_convex(inner, corners).all() and not _overlaps(corners, placed) and rng.random() < 0.7:
+                if inside(corners) and not _overlaps(corners, placed) and rng.random() < 0.7:
                     color = tuple(int(v) for v in rng.integers(20, 235, 3))
                     objects.append(StaticObject("parked_car", Tag.VEHICLE, tuple(centre), lot_w, depth, yaw,
                                                 0.0 + KERB_HEIGHT, KERB_HEIGHT + 1.45, color))
@@ -361,7 +379,7 @@ def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Genera
             depth = float(rng.uniform(10.0, 18.0))
             centre = a + t * (pos + 0.5 * lot_w) + nrm * (2.0 + 0.5 * depth)
             corners = box_corners_2d(centre[None], np.array([lot_w]), np.array([depth]), np.array([yaw]))[0]
-            if _inside_convex(inner, corners).all() and not _overlaps(corners, placed):
+            if inside(corners) and not _overlaps(corners, placed):
                 h = float(rng.uniform(*look.building_height))
                 base = look.building_colors[int(rng.integers(len(look.building_colors)))]
                 color = _shade(base, float(rng.uniform(0.85, 1.1)))
@@ -369,6 +387,81 @@ def _furnish_block(objects: list[StaticObject], blk, look, rng: np.random.Genera
                                             color))
                 placed.append(corners)
             pos += lot_w + look.building_gap
+
+
+CORNER_TURN = math.radians(30.0)  #: a frontage vertex turning more than this is a block corner [rad]
+
+
+def _corner_points(poly: np.ndarray) -> np.ndarray:
+    """Vertices (K, 2) of a closed polygon where its outline turns by more than CORNER_TURN."""
+    d_in = poly - np.roll(poly, 1, axis=0)
+    d_out = np.roll(poly, -1, axis=0) - poly
+    turn = np.abs(np.arctan2(d_in[:, 0] * d_out[:, 1] - d_in[:, 1] * d_out[:, 0], (d_in * d_out).sum(1)))
+    pts = poly[turn > CORNER_TURN]
+    return pts if len(pts) else poly[:1]
+
+
+def _inside_polygon(poly: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Points (N, 2) inside a simple polygon (even-odd rule, any orientation)."""
+    a = poly[None, :, :]
+    b = np.roll(poly, -1, axis=0)[None, :, :]
+    p = pts[:, None, :]
+    straddle = (a[..., 1] > p[..., 1]) != (b[..., 1] > p[..., 1])
+    x_cross = a[..., 0] + (p[..., 1] - a[..., 1]) * (b[..., 0] - a[..., 0]) / np.where(
+        b[..., 1] == a[..., 1], 1e-12, b[..., 1] - a[..., 1])
+    return (np.count_nonzero(straddle & (p[..., 0] < x_cross), axis=1) % 2) == 1
+
+
+def _rectangle_samples(corners: np.ndarray, step: float = 1.0) -> np.ndarray:
+    """Points along the outline of a (4, 2) rectangle, at most ``step`` [m] apart."""
+    out = []
+    for k in range(4):
+        p, q = corners[k], corners[(k + 1) % 4]
+        n = max(int(math.ceil(np.linalg.norm(q - p) / step)), 1)
+        out.append(p + (q - p) * (np.arange(n) / n)[:, None])
+    return np.concatenate(out)
+
+
+def triangulate_polygon(poly: np.ndarray) -> np.ndarray:
+    """Triangles (M, 3) of vertex indices covering a simple polygon (N, 2), by ear clipping
+    (any orientation; M = N − 2)."""
+    poly = np.asarray(poly, np.float64)
+    sign = 1.0 if _signed_area_xy(poly) > 0 else -1.0
+    idx = list(range(len(poly)))
+    alive = np.ones(len(poly), bool)
+    px, py = poly[:, 0], poly[:, 1]
+    tris: list[tuple[int, int, int]] = []
+    k = 0
+    misses = 0
+    while len(idx) > 3:
+        m = len(idx)
+        i0, i1, i2 = idx[(k - 1) % m], idx[k % m], idx[(k + 1) % m]
+        (ax, ay), (bx, by), (cx, cy) = poly[i0], poly[i1], poly[i2]
+        ear = misses > m  # after a full fruitless pass, clip what is left
+        if not ear and sign * ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax)) > 1e-12:
+            alive[[i0, i1, i2]] = False
+            d1 = sign * ((bx - ax) * (py - ay) - (by - ay) * (px - ax))
+            d2 = sign * ((cx - bx) * (py - by) - (cy - by) * (px - bx))
+            d3 = sign * ((ax - cx) * (py - cy) - (ay - cy) * (px - cx))
+            ear = not bool(np.any(alive & (d1 > -1e-9) & (d2 > -1e-9) & (d3 > -1e-9)))
+            alive[[i0, i2]] = True
+            alive[i1] = not ear
+        if ear:
+            tris.append((i0, i1, i2))
+            alive[i1] = False
+            idx.pop(k % m)
+            k = max(k - 1, 0)
+            misses = 0
+        else:
+            k += 1
+            misses += 1
+    tris.append(tuple(idx))
+    return np.array(tris, np.int64)
+
+
+def _signed_area_xy(loop: np.ndarray) -> float:
+    x, y = loop[:, 0], loop[:, 1]
+    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
 def _overlaps(corners: np.ndarray, placed: list[np.ndarray]) -> bool:

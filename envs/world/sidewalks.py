@@ -1,25 +1,42 @@
 """City blocks, their sidewalks, and the crosswalks that join them.
 
-Each grid block is enclosed by its kerb outline; the sidewalk is a band of
+Each block is enclosed by its kerb outline; the sidewalk is a band of
 ``SIDEWALK_WIDTH`` inside it, and pedestrians walk on a closed loop along the
 band's middle. Crosswalks cross a junction arm between the stop line and the
 junction box and join the loops of the two blocks on either side.
+
+Blocks of a plain grid town are the grid's rectangles. Blocks of a town with
+roundabouts, curved or diagonal streets (``TownSpec.irregular``) are the areas
+the road surface encloses: the lanes, connectors and junction boxes are drawn
+into a raster of ``BLOCK_RASTER`` metres per pixel, the free space is opened
+with a disc of ``KERB_RADIUS`` (so every convex kerb corner is rounded as the
+grid's are), and each enclosed free area of at least ``MIN_BLOCK_AREA`` that
+touches neither the ring highway nor a roundabout's central island is a block.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
 from letfuser_bench.envs.world.lanes import resample_polyline
 from letfuser_bench.envs.world.network import CROSSWALK_WIDTH, KERB_RADIUS, SIGNAL, STOP, STOP_LINE_GAP, RoadGraph
-from letfuser_bench.envs.world.town_specs import TownSpec, grid_position
+from letfuser_bench.envs.world.town_specs import TownSpec, grid_position, roundabout_centre
 
-__all__ = ["Block", "Crosswalk", "Sidewalks", "build_sidewalks", "SIDEWALK_WIDTH", "KERB_HEIGHT"]
+__all__ = ["Block", "Crosswalk", "Sidewalks", "build_sidewalks", "SIDEWALK_WIDTH", "KERB_HEIGHT", "BLOCK_RASTER",
+           "MIN_BLOCK_AREA"]
 
 SIDEWALK_WIDTH = 3.0  #: [m]
 KERB_HEIGHT = 0.15  #: [m]
+BLOCK_RASTER = 0.2  #: resolution of the road-surface raster irregular towns' blocks are found in [m/px]
+MIN_BLOCK_AREA = 400.0  #: smaller enclosed areas (splitter islands) are traffic islands, not blocks [m²]
+OUTLINE_SPACING = 2.0  #: vertex spacing of a found block's kerb outline [m]
+OUTLINE_SMOOTHING = 1.0  #: length of the moving average that removes the raster's steps from an outline [m]
+FRONTAGE_TOLERANCE = 1.0  #: a found block's frontage polygon (where buildings line up) stays this close [m]
+CONNECTOR_SURFACE_MARGIN = 0.4  #: paved width beyond a junction connector's lane width (as the scenery draws it) [m]
+ONE_WAY_SURFACE_MARGIN = 0.6  #: paved width beyond a one-way street's or highway's lanes (as drawn) [m]
 
 
 def _closed_inset(loop: np.ndarray, inset: float) -> np.ndarray:
@@ -49,7 +66,9 @@ class Block:
         walk_loop: (M, 2) the pedestrians' loop (middle of the sidewalk), resampled at 0.5 m.
         walk_cum: (M + 1,) arc length along ``walk_loop`` including the closing segment [m].
         inner: (K, 2) the block's interior outline (back of the sidewalk) [m].
-        grid: (i, j) grid index of the block.
+        grid: (i, j) grid index of the block; (-1, -1) for a block found from the road surface.
+        frontage: for a found block, a simplified (possibly concave) ``inner`` whose sides buildings
+            line up along [m]; None for a grid block (convex: ``inner`` itself).
     """
 
     id: int
@@ -58,6 +77,7 @@ class Block:
     walk_cum: np.ndarray
     inner: np.ndarray
     grid: tuple[int, int]
+    frontage: np.ndarray | None = None
 
     @property
     def loop_length(self) -> float:
@@ -170,18 +190,140 @@ def _block_outline(spec: TownSpec, graph: RoadGraph, i: int, j: int) -> np.ndarr
     return loop
 
 
-def build_sidewalks(spec: TownSpec, graph: RoadGraph) -> Sidewalks:
-    """Blocks with sidewalks for every grid block, and crosswalks between them."""
+def _walk_loop(walk_coarse: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The pedestrians' loop resampled at 0.5 m and its arc length (closing segment included) [m]."""
+    walk = resample_polyline(np.vstack([walk_coarse, walk_coarse[:1]]), 0.5)[:-1]
+    closed = np.vstack([walk, walk[:1]])
+    cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(closed, axis=0), axis=1))])
+    return walk, cum
+
+
+def _grid_blocks(spec: TownSpec, graph: RoadGraph) -> list[Block]:
     blocks: list[Block] = []
     for j in range(spec.n_rows - 1):
         for i in range(spec.n_cols - 1):
             outline = _block_outline(spec, graph, i, j)
-            walk_coarse = _closed_inset(outline, 0.5 * SIDEWALK_WIDTH)
-            walk = resample_polyline(np.vstack([walk_coarse, walk_coarse[:1]]), 0.5)[:-1]
-            closed = np.vstack([walk, walk[:1]])
-            cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(closed, axis=0), axis=1))])
+            walk, cum = _walk_loop(_closed_inset(outline, 0.5 * SIDEWALK_WIDTH))
             inner = _closed_inset(outline, SIDEWALK_WIDTH)
             blocks.append(Block(len(blocks), outline, walk, cum, inner, (i, j)))
+    return blocks
+
+
+def _disc(radius_px: float) -> np.ndarray:
+    k = int(math.ceil(radius_px))
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * k + 1, 2 * k + 1))
+
+
+def _road_raster(graph: RoadGraph, origin: np.ndarray, shape: tuple[int, int],
+                 kinds: tuple[str, ...] | None = None) -> np.ndarray:
+    """(H, W) uint8 raster, 1 where the paved surface is (streets of ``kinds`` only, if given,
+    without connectors and junction boxes)."""
+    lanes = graph.lanes
+    mask = np.zeros(shape, np.uint8)
+    shift = 4  # fractional bits of the drawn coordinates
+
+    def px(xy: np.ndarray) -> np.ndarray:
+        return np.round((xy - origin) / BLOCK_RASTER * (1 << shift) - 0.5 * (1 << shift)).astype(np.int32)
+
+    for lane in range(lanes.n):
+        street = lanes.street[lane]
+        if street >= 0:
+            plan = graph.streets[street].plan
+            if kinds is not None and plan.kind not in kinds:
+                continue
+            one_way = plan.lanes_ab == 0 or plan.lanes_ba == 0
+            margin = ONE_WAY_SURFACE_MARGIN if one_way or plan.kind == "highway" else 0.0
+        elif kinds is not None:
+            continue
+        else:
+            margin = CONNECTOR_SURFACE_MARGIN
+        # a thick line of thickness t covers t + 1 pixels (t + 2 when t is odd)
+        thick = max(int(round((lanes.width[lane] + margin) / BLOCK_RASTER)) - 1, 1)
+        cv2.polylines(mask, [px(lanes.polyline(lane))], False, 1, thick, cv2.LINE_8, shift)
+    if kinds is None:
+        for jn in graph.junctions:
+            if not jn.is_intersection:
+                continue
+            # the crossing box (between the arms' inner ends) and each arm's stub up to its stop line;
+            # kerb corners between the arms follow the connectors (right turns hug them)
+            ends = []
+            for arm in jn.arms:
+                n = np.array([-arm.direction[1], arm.direction[0]]) * arm.half_width
+                inner = jn.pos + arm.direction * jn.inner_setback(arm)
+                ends += [inner + n, inner - n]
+                stub = np.array([inner + n, arm.point + n, arm.point - n, inner - n])
+                cv2.fillConvexPoly(mask, px(stub), 1, cv2.LINE_8, shift)
+            cv2.fillConvexPoly(mask, px(_convex_hull_points(np.array(ends))), 1, cv2.LINE_8, shift)
+    return mask
+
+
+def _convex_hull_points(points: np.ndarray) -> np.ndarray:
+    return cv2.convexHull(points.astype(np.float32))[:, 0, :].astype(np.float64)
+
+
+def _smooth_closed(loop: np.ndarray, window: int) -> np.ndarray:
+    """Circular moving average of a closed (N, 2) polyline over ``window`` points."""
+    if window <= 1 or len(loop) <= window:
+        return loop
+    kernel = np.ones(window) / window
+    pad = np.concatenate([loop[-window:], loop, loop[:window]])
+    out = np.column_stack([np.convolve(pad[:, k], kernel, mode="same") for k in range(2)])
+    return out[window:-window]
+
+
+def _inward_normals(loop: np.ndarray) -> np.ndarray:
+    """Unit normals (N, 2) pointing into a closed loop of positive signed area (x right, y down)."""
+    t = np.roll(loop, -1, axis=0) - np.roll(loop, 1, axis=0)
+    t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-12)
+    return np.column_stack([-t[:, 1], t[:, 0]])
+
+
+def _found_blocks(spec: TownSpec, graph: RoadGraph) -> list[Block]:
+    """Blocks of an irregular town: the free areas the road surface encloses (module docstring)."""
+    pts = graph.lanes.points
+    margin = 20.0  # [m] so the open land around the town touches the raster's border
+    origin = pts.min(axis=0) - margin
+    size = pts.max(axis=0) + margin - origin
+    shape = (int(math.ceil(size[1] / BLOCK_RASTER)), int(math.ceil(size[0] / BLOCK_RASTER)))
+    free = (1 - _road_raster(graph, origin, shape)).astype(np.uint8)
+    free = cv2.morphologyEx(free, cv2.MORPH_OPEN, _disc(KERB_RADIUS / BLOCK_RASTER))
+    n_labels, labels, stats, _ = cv2.connectedComponentsWithStats(free, connectivity=4)
+    highway = _road_raster(graph, origin, shape, kinds=("highway",))
+    if highway.any():
+        highway = cv2.dilate(highway, _disc((KERB_RADIUS + 1.0) / BLOCK_RASTER))
+    islands = [np.floor((np.array(roundabout_centre(spec, ij)) - origin) / BLOCK_RASTER).astype(int)
+               for ij in spec.roundabouts]
+    window = max(int(round(OUTLINE_SMOOTHING / BLOCK_RASTER)), 1)
+    blocks: list[Block] = []
+    for k in range(1, n_labels):
+        x, y, w, h, area = (int(v) for v in stats[k])
+        if x == 0 or y == 0 or x + w >= shape[1] or y + h >= shape[0] or area * BLOCK_RASTER**2 < MIN_BLOCK_AREA:
+            continue
+        if any(labels[c[1], c[0]] == k for c in islands):
+            continue  # a roundabout's central island
+        comp = (labels[y:y + h, x:x + w] == k).astype(np.uint8)
+        if highway[y:y + h, x:x + w][comp > 0].any():
+            continue  # open land along the ring highway
+        contours, _ = cv2.findContours(np.pad(comp, 1), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+        contour = max(contours, key=len)[:, 0, :].astype(np.float64) - 1.0
+        loop = origin + (contour + [x + 0.5, y + 0.5]) * BLOCK_RASTER
+        if _signed_area(loop) < 0:
+            loop = loop[::-1]
+        loop = _smooth_closed(loop, window)
+        loop = loop - _inward_normals(loop) * (0.5 * BLOCK_RASTER)  # pixel centres → the pixels' outer edge
+        outline = resample_polyline(np.vstack([loop, loop[:1]]), OUTLINE_SPACING)[:-1]
+        normals = _inward_normals(outline)
+        walk, cum = _walk_loop(outline + normals * (0.5 * SIDEWALK_WIDTH))
+        inner = outline + normals * SIDEWALK_WIDTH
+        frontage = cv2.approxPolyDP(inner.astype(np.float32)[:, None, :], FRONTAGE_TOLERANCE, True)[:, 0, :]
+        blocks.append(Block(len(blocks), outline, walk, cum, inner, (-1, -1), frontage.astype(np.float64)))
+    return blocks
+
+
+def build_sidewalks(spec: TownSpec, graph: RoadGraph) -> Sidewalks:
+    """Blocks with sidewalks (the grid's, or those the road surface encloses in an irregular town),
+    and crosswalks between them."""
+    blocks = _found_blocks(spec, graph) if spec.irregular else _grid_blocks(spec, graph)
 
     crosswalks: list[Crosswalk] = []
     lane_cw: dict[int, list[tuple[int, float, float, float]]] = {}

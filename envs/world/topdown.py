@@ -2,9 +2,16 @@
 
 The static layer (roads, sidewalks, crosswalks, lane lines) is drawn once per
 town and scale; each frame crops it around a centre and draws the lights with
-their state and every actor on top.
+their state and every actor on top. A picture of a whole town (as in
+``docs/towns/``)::
+
+    python -m letfuser_bench.envs.world.topdown --town town02 --out docs/towns/town02.png
 """
 from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -13,7 +20,9 @@ from letfuser_bench.envs.world.geometry import BoxSet, box_corners_2d
 from letfuser_bench.envs.world.signals import LightState
 from letfuser_bench.envs.world.town import Town
 
-__all__ = ["TopDownRenderer"]
+__all__ = ["TopDownRenderer", "main"]
+
+OVERVIEW_PIXELS_PER_METRE = 1.5  #: scale of a whole-town picture [px/m]
 
 _ROAD = (70, 70, 74)
 _JUNCTION = (80, 80, 86)
@@ -140,3 +149,37 @@ class TopDownRenderer:
             nose = np.array([x, y]) + 0.5 * length * np.array([np.cos(yaw), np.sin(yaw)])
             cv2.line(out, tuple(px([x, y])), tuple(px(nose)), (0, 0, 0), 1, cv2.LINE_AA, 2)
         return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Write a PNG of a whole town's static layer (roads, blocks, crosswalks, scenery)."""
+    from letfuser_bench.envs.world.town import TOWN_NAMES, make_town
+
+    ap = argparse.ArgumentParser(description="Draw a whole town from above into a PNG.")
+    ap.add_argument("--town", required=True, help=f"one of {', '.join(TOWN_NAMES)}")
+    ap.add_argument("--out", required=True, help="PNG file to write")
+    ap.add_argument("--ppm", default=str(OVERVIEW_PIXELS_PER_METRE), help="pixels per metre (more than 0, at most 10)")
+    args = ap.parse_args(argv)
+    try:
+        ppm = float(args.ppm)
+        if not 0.0 < ppm <= 10.0:
+            raise ValueError
+    except ValueError:
+        print(f"error: --ppm {args.ppm!r}: give a number of pixels per metre in (0, 10]", file=sys.stderr)
+        return 2
+    try:
+        town = make_town(args.town)
+    except ValueError as exc:
+        print(f"error: --town: {exc}", file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if not cv2.imwrite(str(out), TopDownRenderer(town, ppm).static[:, :, ::-1]):
+        print(f"error: --out {out}: could not write a PNG there; give a writable path ending in .png",
+              file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -6,6 +6,7 @@ from functools import cached_property
 
 from letfuser_bench.envs.world.network import RoadGraph, build_road_graph
 from letfuser_bench.envs.world.sidewalks import Sidewalks, build_sidewalks
+from letfuser_bench.envs.world.terrain import Ground, Hill
 from letfuser_bench.envs.world.town_specs import TOWN_SPECS, TownSpec, town_plan
 
 __all__ = ["Town", "make_town", "TOWN_NAMES", "TRAIN_TOWNS", "EVAL_TOWN"]
@@ -48,6 +49,11 @@ class Town:
     @property
     def mesh(self):
         return self.scenery.mesh
+
+    @cached_property
+    def ground(self) -> Ground:
+        """Ground height [m] over the plane the town is laid out in (its spec's hills; flat if none)."""
+        return Ground(tuple(Hill((x, y), r, h) for x, y, r, h in self.spec.hills))
 
     @cached_property
     def bounds(self) -> tuple[float, float, float, float]:

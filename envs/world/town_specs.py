@@ -1,21 +1,64 @@
-"""Town layouts: a grid of blocks, junction mix, optional ring highway with links.
+"""Town layouts: a grid of blocks, junction mix, optional ring highway with links,
+and layout features that break the grid (roundabouts, curved and diagonal streets).
 
 ``TOWN_SPECS`` holds the named towns. ``town05`` is the evaluation town (a
 Town05 analogue: a 5×5-node grid of 110 m × 100 m blocks with arterials, minor
 streets, signalised and stop-sign junctions, enclosed by a two-lane-per-direction
 ring highway joined to the grid by two signalised at-grade junctions and two
 on/off-ramp pairs). ``town01``..``town04`` and ``town06`` are training towns
-that differ in grid size, block length, lane counts, junction mix and look.
+that differ in grid size, block length, lane counts, junction mix and look;
+``town02`` has a roundabout and curved streets, ``town06`` diagonal avenues
+(five-arm junctions, triangular blocks) and curved streets.
+
+Layout features on top of the grid:
+
+* a *roundabout* replaces a grid node whose streets are all one-lane: a one-way
+  ring (travel counter-clockwise seen from above, as right-hand traffic
+  circulates) with, per arm, an exit (a diverge) and an entry (a merge, where
+  entering traffic yields to the ring as on-ramp traffic does) that split from
+  the arm's two-way street at a splitter island;
+* a *curved* street keeps its straight ends at both junctions and swings
+  sideways in between (a smooth ``sin²`` bump of the given amplitude);
+* a *diagonal* street joins two grid nodes across a block, cutting it into two
+  triangular blocks;
+* *hills* raise or lower the ground under the layout (height data only, see
+  :mod:`envs.world.terrain`; the lanes stay where the plan puts them in x, y).
+
+Blocks of towns with any of these features are found from the road surface
+(see :mod:`envs.world.sidewalks`) rather than from the grid.
 """
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from letfuser_bench.envs.world.network import DIVERGE, MERGE, SIGNAL, SPLIT, STOP, NodePlan, StreetPlan
+from letfuser_bench.envs.world.network import (
+    DIVERGE,
+    MERGE,
+    SIGNAL,
+    SPLIT,
+    STOP,
+    TURN_LATERAL_ACCEL,
+    NodePlan,
+    StreetPlan,
+)
 
-__all__ = ["TownLook", "TownSpec", "TOWN_SPECS", "town_plan"]
+__all__ = ["TownLook", "TownSpec", "TOWN_SPECS", "town_plan", "grid_position", "ROUNDABOUT", "RING_KIND"]
+
+ROUNDABOUT = "roundabout"  #: name prefix of a roundabout's nodes and streets
+RING_KIND = "roundabout"  #: StreetPlan.kind of a roundabout's circulating carriageway
+ROUNDABOUT_EXIT_ANGLE = math.radians(25.0)
+"""Angle [rad] about the ring centre between an arm and its exit (before it) / entry (after it)."""
+ROUNDABOUT_SPLIT_DISTANCE = 22.0  #: from the ring centreline to the splitter node on each arm [m]
+ROUNDABOUT_FLARE = math.radians(35.0)  #: angle [rad] between the ring and an entry/exit where they meet
+ROUNDABOUT_FLARE_LENGTH = 12.0  #: length of the flared part of an entry/exit next to the ring [m]
+ROUNDABOUT_RING_SETBACK = 4.0  #: setback of the ring's merge/diverge nodes [m]
+ROUNDABOUT_SPLIT_SETBACK = 6.0  #: setback of the splitter node [m]
+CURVE_FLAT = 0.15  #: fraction of a curved street, at each end, that stays straight [-]
+SMOOTH_VIA_STEP = 1.0  #: spacing of the centreline points of curved streets and rings [m]
 
 
 @dataclass(frozen=True)
@@ -36,7 +79,7 @@ class TownLook:
 
 @dataclass(frozen=True)
 class TownSpec:
-    """A grid town.
+    """A grid town, optionally with layout features that break the grid (module docstring).
 
     Attributes:
         n_cols / n_rows: junction nodes across / down (blocks = nodes − 1).
@@ -46,6 +89,13 @@ class TownSpec:
         highway_margin: distance from the grid edge to the ring highway centreline [m], 0 = no ring.
         signal_links / ramp_links: sides ('N','E','S','W') where the grid joins the ring,
             with the grid line index used.
+        roundabouts: grid nodes (i, j) replaced by a roundabout (every street there one-lane).
+        roundabout_radius: radius of the ring's lane centreline [m].
+        curves: (street id, amplitude [m]) of curved grid streets; positive swings to the right
+            of the street's a→b direction.
+        diagonals: pairs of grid nodes joined by a one-lane-per-direction diagonal street.
+        hills: (x, y, radius, height) [m] of gentle bumps of the ground (``Town.ground``; the
+            layout itself stays in the plane, see :mod:`envs.world.terrain`).
     """
 
     name: str
@@ -69,6 +119,16 @@ class TownSpec:
     minor_speed: float = 11.1
     look: TownLook = field(default_factory=TownLook)
     seed: int = 0
+    roundabouts: tuple[tuple[int, int], ...] = ()
+    roundabout_radius: float = 26.0
+    curves: tuple[tuple[str, float], ...] = ()
+    diagonals: tuple[tuple[tuple[int, int], tuple[int, int]], ...] = ()
+    hills: tuple[tuple[float, float, float, float], ...] = ()
+
+    @property
+    def irregular(self) -> bool:
+        """Whether any layout feature breaks the grid (blocks are then found from the road surface)."""
+        return bool(self.roundabouts or self.curves or self.diagonals)
 
 
 TOWN_SPECS: dict[str, TownSpec] = {
@@ -85,8 +145,9 @@ TOWN_SPECS: dict[str, TownSpec] = {
                       tree_spacing=12.0),
     ),
     "town02": TownSpec(
-        "town02", 3, 3, 85.0, 85.0, frozenset(), frozenset(), minor_lanes=1,
-        seed=2, lane_width=3.0, minor_speed=8.3,
+        "town02", 4, 3, 115.0, 110.0, frozenset(), frozenset(), minor_lanes=1,
+        seed=2, lane_width=3.0, minor_speed=8.3, roundabouts=((1, 1),), curves=(("V2_0", 10.0), ("V2_1", -10.0)),
+        hills=((300.0, 40.0, 160.0, 6.0), (20.0, 230.0, 120.0, -3.0)),
         look=TownLook(building_height=(4.0, 9.0), building_colors=((210, 200, 170), (160, 60, 50), (230, 230, 220)),
                       road_color=(95, 92, 90), sidewalk_color=(185, 175, 160), terrain_color=(120, 150, 80),
                       tree_spacing=10.0, lamp_spacing=25.0),
@@ -110,6 +171,8 @@ TOWN_SPECS: dict[str, TownSpec] = {
     "town06": TownSpec(
         "town06", 5, 3, 130.0, 110.0, frozenset({0, 2, 4}), frozenset({0, 2}),
         stop_nodes=frozenset({(1, 1), (3, 1)}), seed=6, lane_width=3.3,
+        diagonals=(((1, 1), (2, 2)), ((2, 0), (3, 1))), curves=(("H0_1", 8.0), ("H3_1", -8.0)),
+        hills=((390.0, 0.0, 200.0, 8.0), (130.0, 220.0, 150.0, 4.0)),
         look=TownLook(building_height=(10.0, 25.0), building_colors=((210, 180, 120), (150, 170, 140), (200, 120, 90)),
                       road_color=(75, 75, 78), sidewalk_color=(160, 150, 135), terrain_color=(100, 125, 75),
                       tree_spacing=15.0),
@@ -200,7 +263,130 @@ def town_plan(spec: TownSpec) -> tuple[list[NodePlan], list[StreetPlan]]:
         _add_ring(spec, nodes, streets, links)
     elif links:
         raise ValueError(f"{spec.name}: links need a ring highway (highway_margin > 0)")
+    _add_curves(spec, streets)
+    _add_diagonals(spec, streets, corners, speed, kind)
+    for ij in spec.roundabouts:
+        _add_roundabout(spec, nodes, streets, ij, corners | set(links))
     return nodes, streets
+
+
+def curve_min_radius(length: float, amplitude: float) -> float:
+    """Smallest radius [m] of a curved street's centreline: the ``sin²`` bump of ``amplitude`` [m]
+    over the middle ``(1 − 2·CURVE_FLAT)`` of a street ``length`` [m] long bends most at its ends
+    and crest, where the curvature is 2π²·A / L'² (L' the bump's length)."""
+    bump = (1.0 - 2.0 * CURVE_FLAT) * length
+    return bump * bump / (2.0 * math.pi**2 * max(abs(amplitude), 1e-9))
+
+
+def _add_curves(spec: TownSpec, streets: list[StreetPlan]) -> None:
+    """Give the named grid streets a smooth sideways swing (their ends stay straight)."""
+    index = {sp.id: k for k, sp in enumerate(streets)}
+    nodes_at = {_node_id(i, j): grid_position(spec, i, j) for i in range(spec.n_cols) for j in range(spec.n_rows)}
+    for sid, amplitude in spec.curves:
+        if sid not in index:
+            raise ValueError(f"{spec.name}: curves: no grid street {sid!r} (streets are H<i>_<j> and V<i>_<j>)")
+        sp = streets[index[sid]]
+        if sp.via or sid[0] not in "HV":
+            raise ValueError(f"{spec.name}: curves: {sid} is not a straight grid street")
+        pa, pb = np.array(nodes_at[sp.a]), np.array(nodes_at[sp.b])
+        length = float(np.linalg.norm(pb - pa))
+        t = (pb - pa) / length
+        right = np.array([-t[1], t[0]])
+        n = max(int(math.ceil((1.0 - 2.0 * CURVE_FLAT) * length / SMOOTH_VIA_STEP)), 4)
+        v = np.linspace(0.0, 1.0, n + 1)
+        u = CURVE_FLAT + (1.0 - 2.0 * CURVE_FLAT) * v
+        offset = amplitude * np.sin(math.pi * v) ** 2
+        via = tuple(tuple(pa + t * (uk * length) + right * ok) for uk, ok in zip(u, offset))
+        # the inner edge of the lanes bends tighter than the centreline (by their width at most)
+        r_lane = curve_min_radius(length, amplitude) - spec.lane_width * max(sp.lanes_ab, sp.lanes_ba)
+        if r_lane <= spec.lane_width:
+            raise ValueError(f"{spec.name}: curves: {sid} amplitude {amplitude} m bends too tightly; lower it")
+        limit = min(sp.speed_limit, math.sqrt(TURN_LATERAL_ACCEL * r_lane))
+        streets[index[sid]] = dataclasses.replace(sp, via=via, smooth=True, speed_limit=limit)
+
+
+def _add_diagonals(spec: TownSpec, streets: list[StreetPlan], corners: set[tuple[int, int]], speed, kind) -> None:
+    """Join pairs of grid nodes across a block by a one-lane-per-direction street."""
+    lanes = spec.minor_lanes
+    for a, b in spec.diagonals:
+        if abs(a[0] - b[0]) != 1 or abs(a[1] - b[1]) != 1:
+            raise ValueError(f"{spec.name}: diagonals: {a} and {b} are not opposite corners of one block")
+        for ij in (a, b):
+            if ij in corners or not (0 <= ij[0] < spec.n_cols and 0 <= ij[1] < spec.n_rows):
+                raise ValueError(f"{spec.name}: diagonals: {ij} is a grid corner or off the grid")
+        streets.append(StreetPlan(f"D{a[0]}_{a[1]}_{b[0]}_{b[1]}", _node_id(*a), _node_id(*b), lanes, lanes,
+                                  spec.lane_width, 0.0, speed(lanes), kind(lanes)))
+
+
+def _ring_point(c: np.ndarray, r: float, phi: float) -> np.ndarray:
+    return c + r * np.array([math.cos(phi), math.sin(phi)])
+
+
+def _ring_tangent(phi: float) -> np.ndarray:
+    """Direction of travel on a ring at angle ``phi`` [rad] (x east, y south): φ decreases along it,
+    counter-clockwise seen from above."""
+    return np.array([math.sin(phi), -math.cos(phi)])
+
+
+def roundabout_centre(spec: TownSpec, ij: tuple[int, int]) -> tuple[float, float]:
+    """World position [m] of the centre of the roundabout at grid node ``ij``."""
+    return grid_position(spec, *ij)
+
+
+def _add_roundabout(spec: TownSpec, nodes: list[NodePlan], streets: list[StreetPlan], ij: tuple[int, int],
+                    reserved: set[tuple[int, int]]) -> None:
+    """Replace grid node ``ij`` by a roundabout (see the module docstring)."""
+    nid = _node_id(*ij)
+    if ij in reserved or not any(n.id == nid for n in nodes):
+        raise ValueError(f"{spec.name}: roundabouts: {ij} is a grid corner, a highway link or not a grid node")
+    pre = f"{ROUNDABOUT}{ij[0]}_{ij[1]}"
+    c = np.array(grid_position(spec, *ij))
+    r = spec.roundabout_radius
+    w = spec.lane_width
+    speed = math.sqrt(TURN_LATERAL_ACCEL * (r - 0.5 * w))
+    arms = []
+    for k, sp in enumerate(streets):
+        if nid not in (sp.a, sp.b):
+            continue
+        if max(sp.lanes_ab, sp.lanes_ba) != 1 or sp.via:
+            raise ValueError(f"{spec.name}: roundabouts: {ij} joins {sp.id}, which is not a straight one-lane street")
+        other = sp.b if sp.a == nid else sp.a
+        o = next(n for n in nodes if n.id == other)
+        d = np.array(o.pos) - c
+        arms.append((math.atan2(d[1], d[0]), k, d / np.linalg.norm(d)))
+    if len(arms) < 3:
+        raise ValueError(f"{spec.name}: roundabouts: {ij} has {len(arms)} streets; a roundabout needs 3 or more")
+    arms.sort()
+    nodes[:] = [n for n in nodes if n.id != nid]
+    alpha, beta, flare = ROUNDABOUT_EXIT_ANGLE, ROUNDABOUT_FLARE, ROUNDABOUT_FLARE_LENGTH
+    ring_nodes: list[tuple[float, str]] = []
+    for m, (theta, k, d) in enumerate(arms):
+        split = c + d * (r + ROUNDABOUT_SPLIT_DISTANCE)
+        sid, eid, mid = f"{pre}S{m}", f"{pre}X{m}", f"{pre}N{m}"
+        nodes.append(NodePlan(sid, tuple(split), SPLIT, crosswalks=False, setback=ROUNDABOUT_SPLIT_SETBACK))
+        sp = streets[k]
+        streets[k] = dataclasses.replace(sp, a=sid) if sp.a == nid else dataclasses.replace(sp, b=sid)
+        phi_x, phi_n = theta + alpha, theta - alpha
+        ex, en = _ring_point(c, r, phi_x), _ring_point(c, r, phi_n)
+        nodes.append(NodePlan(eid, tuple(ex), DIVERGE, crosswalks=False, setback=ROUNDABOUT_RING_SETBACK))
+        nodes.append(NodePlan(mid, tuple(en), MERGE, crosswalks=False, setback=ROUNDABOUT_RING_SETBACK))
+        out_x = np.array([math.cos(phi_x), math.sin(phi_x)])
+        out_n = np.array([math.cos(phi_n), math.sin(phi_n)])
+        via_x = ex + flare * (math.cos(beta) * _ring_tangent(phi_x) + math.sin(beta) * out_x)
+        via_n = en + flare * (-math.cos(beta) * _ring_tangent(phi_n) + math.sin(beta) * out_n)
+        streets.append(StreetPlan(f"{pre}X{m}", eid, sid, 1, 0, w, 0.0, speed, "ramp", (tuple(via_x),), flare))
+        streets.append(StreetPlan(f"{pre}N{m}", sid, mid, 1, 0, w, 0.0, speed, "ramp", (tuple(via_n),), flare))
+        ring_nodes += [(phi_x, eid), (phi_n, mid)]
+    ring_nodes.sort(reverse=True)  # travel order: φ decreases
+    # the ring's centreline points start a metre past the nodes' setbacks (where its lanes begin)
+    skip = (ROUNDABOUT_RING_SETBACK + SMOOTH_VIA_STEP) / r
+    for q, (pa, na) in enumerate(ring_nodes):
+        pb, nb = ring_nodes[(q + 1) % len(ring_nodes)]
+        if q + 1 == len(ring_nodes):
+            pb -= 2.0 * math.pi
+        n_via = max(int(math.ceil((pa - pb - 2.0 * skip) * r / SMOOTH_VIA_STEP)), 1) + 1
+        via = tuple(tuple(_ring_point(c, r, phi)) for phi in np.linspace(pa - skip, pb + skip, n_via))
+        streets.append(StreetPlan(f"{pre}R{q}", na, nb, 1, 0, w, 0.0, speed, RING_KIND, via, smooth=True))
 
 
 def _add_ring(spec: TownSpec, nodes: list[NodePlan], streets: list[StreetPlan],
