@@ -32,6 +32,9 @@ class ExpertConfig:
     target_speed = 4.0  #: [m/s]
     junction_speed = 3.0  #: [m/s]
     light_distance = 15.0  #: [m]
+    #: a yellow light is driven through when stopping before its line would need more than this [m/s²]
+    #: (not a TransFuser constant: with the calibrated car, stopping for every yellow cost short route 23 a cycle)
+    yellow_decel = 3.0
     hazard_range = 30.0  #: [m]
     horizon = 1.0  #: forecast horizon [s]
     junction_horizon = 4.0  #: [s]
@@ -181,10 +184,14 @@ class ExpertAgent(AutonomousAgent):
 
         lights = self._world.traffic.lights
         half = 0.5 * self._world.ego_params.length
+        speed = self._world.ego.state.speed
+        committed = speed * speed / (2.0 * self.cfg.yellow_decel) + 1.0  # closer: cannot stop comfortably on yellow
         for lane, d in self._upcoming_stop_lines(("signal",), self.cfg.light_distance):
             d_front = d - half
-            if (1.0 < d_front <= self.cfg.light_distance
-                    and lights.lane_state[lane] in (LightState.RED, LightState.YELLOW)):
+            state = lights.lane_state[lane]
+            if not 1.0 < d_front <= self.cfg.light_distance:
+                continue
+            if state == LightState.RED or (state == LightState.YELLOW and d_front > committed):
                 return True
         return False
 

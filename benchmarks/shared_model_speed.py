@@ -11,6 +11,10 @@ Runs the same LeTFuser evaluation once per configuration, each as its own
   :func:`letfuser_bench.backends.compare.same_results`).
 
     python benchmarks/shared_model_speed.py [--routes short --subset 0-3] [--scenario 1WN]
+
+By default the runs drive :data:`DEFAULT_ROUTES` copies of a 20 m route on town05 (each in
+its own traffic): the shipped network runs every tick whether or not the car moves, so the
+throughput holds for longer routes, and the three runs take a few minutes, not hours.
 """
 from __future__ import annotations
 
@@ -32,6 +36,11 @@ CONFIGS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("--workers 2 --shared-model exact", ("--workers", "2", "--shared-model", "exact")),
     ("--workers 2 --shared-model batched", ("--workers", "2", "--shared-model", "batched")),
 )
+DEFAULT_ROUTES = 4
+"""Routes in the default route file (two per worker)."""
+ROUTE = ('<route id="{id}" town="Town05">'
+         '<waypoint x="221.750" y="448.806" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" />'
+         '<waypoint x="221.750" y="428.806" z="0.0" pitch="0.0" roll="0.0" yaw="-90.000" /></route>')
 SAMPLE_EVERY_S = 0.5
 """How often the process tree's memory is read [s]."""
 
@@ -97,15 +106,19 @@ def run_once(label: str, extra: tuple[str, ...], args: argparse.Namespace, out: 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--routes", default="short")
-    ap.add_argument("--subset", default="0-3", help="--routes-subset of the runs ('' = the whole set)")
+    ap.add_argument("--routes", default=None, help="route set or file (default: the 20 m routes above)")
+    ap.add_argument("--subset", default="", help="--routes-subset of the runs ('' = the whole set)")
     ap.add_argument("--scenario", default="1WN")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
+        if args.routes is None:
+            args.routes = str(Path(tmp) / "straight.xml")
+            Path(args.routes).write_text("<routes>" + "".join(ROUTE.format(id=i) for i in range(DEFAULT_ROUTES))
+                                         + "</routes>")
         files = [Path(tmp) / f"run{i}.json" for i in range(len(CONFIGS))]
         rows = [run_once(label, extra, args, f) for (label, extra), f in zip(CONFIGS, files)]
         datas = [json.loads(f.read_text()) for f in files]
-    print(f"{args.routes} routes {args.subset or 'all'}, {args.scenario}, the shipped LeTFuser, "
+    print(f"{Path(args.routes).name} routes {args.subset or 'all'}, {args.scenario}, the shipped LeTFuser, "
           f"{os.cpu_count()} cores")
     print(f"{'configuration':<38}{'routes/h':>10}{'sim s/wall s':>14}{'peak PSS [MB]':>15}  file = --workers 2")
     for r, d in zip(rows, datas):

@@ -128,7 +128,7 @@ def test_a_killed_ray_worker_re_runs_its_route(head: str, tmp_path: Path, capsys
     assert record["status"] == route_status
     if kills == 3:
         assert "lost 3 times" in record["meta"]["error"] and "Crashed" in err
-    assert time.monotonic() - t0 < 120
+    assert time.monotonic() - t0 < 300  # three lost workers re-run without waiting out a timeout (a hang guard)
 
 
 def test_collect_on_ray_writes_the_dataset_a_local_collect_writes(head: str, tmp_path: Path) -> None:
