@@ -565,6 +565,17 @@ def facade_tile(seed: int) -> np.ndarray:
     return np.ascontiguousarray(np.clip(np.round(mult * 100.0), 0, 255).astype(np.uint8))
 
 
+@njit(cache=True, inline="always")
+def _clip_slab(t0: float, t1: float, p: float, d: float, half: float) -> tuple[float, float]:
+    """The part [t0, t1] of the segment ``p - t·d`` that lies in the slab ``|x| <= half``
+    (empty: t0 > t1)."""
+    if d == 0.0:
+        return (t0, t1) if abs(p) <= half else (1.0, 0.0)
+    ta = (p - half) / d
+    tb = (p + half) / d
+    return max(t0, min(ta, tb)), min(t1, max(ta, tb))
+
+
 @njit(cache=True)
 def box_shadow_map(casters, sun, grid, x0, y0, res):
     """Mark the cells of ``grid`` (ny, nx) uint8 in the ground shadow of oriented boxes.
@@ -610,24 +621,8 @@ def box_shadow_map(casters, sun, grid, x0, y0, res):
                 u = c * qx + s * qy
                 v = -s * qx + c * qy
                 # does the segment (u, v) - t (ou, ov), t in [0, 1], meet |u| <= hl, |v| <= hw?
-                t0 = 0.0
-                t1 = 1.0
-                if ou == 0.0:
-                    if abs(u) > hl:
-                        continue
-                else:
-                    ta = (u - hl) / ou
-                    tb = (u + hl) / ou
-                    t0 = max(t0, min(ta, tb))
-                    t1 = min(t1, max(ta, tb))
-                if ov == 0.0:
-                    if abs(v) > hw:
-                        continue
-                else:
-                    ta = (v - hw) / ov
-                    tb = (v + hw) / ov
-                    t0 = max(t0, min(ta, tb))
-                    t1 = min(t1, max(ta, tb))
+                t0, t1 = _clip_slab(0.0, 1.0, u, ou, hl)
+                t0, t1 = _clip_slab(t0, t1, v, ov, hw)
                 if t0 <= t1:
                     grid[j, i] = 1
 
