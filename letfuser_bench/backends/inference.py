@@ -25,7 +25,8 @@ client → server
     ``("load", key, factory)``            build ``factory()`` (a picklable callable returning an
                                            ``nn.Module``) unless network ``key`` is built; answer
                                            ``("ok",)`` or ``("error", text)``
-    ``("infer", key, arrays, keep)``      run network ``key`` on ``arrays`` (numpy, batch 1);
+    ``("infer", key, arrays, keep)``      run network ``key`` on ``arrays`` (batch-1 tensors as
+                                           :data:`Packed`, their memory layout kept);
                                            answer ``("ok", {name: array})`` with the outputs
                                            named in ``keep`` or ``("error", text)``
 """
@@ -165,8 +166,7 @@ def _run_batch(networks: dict[str, Any], key: str, msgs: Sequence[tuple]) -> lis
         return [("error", f"network {key} was never loaded on the inference server")] * len(msgs)
     try:
         columns = list(zip(*(m[2] for m in msgs)))
-        inputs = [torch.from_numpy(np.concatenate(col)) if len(col) > 1 else torch.from_numpy(col[0])
-                  for col in columns]
+        inputs = [_unpack(col) for col in columns]
         with torch.inference_mode():
             out = net(*inputs)
         answers = []
@@ -175,6 +175,38 @@ def _run_batch(networks: dict[str, Any], key: str, msgs: Sequence[tuple]) -> lis
         return answers
     except BaseException:  # noqa: BLE001 - the request's agent records the fault
         return [("error", traceback.format_exc(limit=8))] * len(msgs)
+
+
+Packed = tuple[np.ndarray, tuple[int, ...]]
+"""A tensor on the wire: its elements in memory order (a C-contiguous array) and the permutation
+that turns that array back into the tensor's shape and strides."""
+
+
+def _pack(tensor: Any) -> Packed:
+    """``tensor`` as :data:`Packed`. A tensor keeps its memory layout across the socket: the
+    agent's RGB strip is a channels-last view of its HWC image, and a convolution over a
+    channels-last input rounds otherwise than over the same values laid out contiguously (up to
+    4e-6 m on the shipped network's waypoints), so sending a plain copy would break ``exact``."""
+    order = tuple(sorted(range(tensor.dim()), key=lambda d: (-tensor.stride(d), d)))
+    physical = tensor.permute(order)
+    if not physical.is_contiguous():  # not dense in any order (a slice): its values, contiguously
+        order, physical = tuple(range(tensor.dim())), tensor.contiguous()
+    inverse = tuple(order.index(d) for d in range(len(order)))
+    return physical.numpy(), inverse
+
+
+def _unpack(column: Sequence[Packed]) -> Any:
+    """One input of a batch: the requests' :data:`Packed` tensors joined along the batch dimension
+    (dimension 0 of the logical shape), in the first request's layout."""
+    import torch
+
+    arrays = [a for a, _ in column]
+    inverse = column[0][1]
+    if len(arrays) == 1:
+        return torch.from_numpy(arrays[0]).permute(inverse)
+    if any(p != inverse for _, p in column[1:]):  # mixed layouts: join the logical tensors
+        return torch.cat([torch.from_numpy(a).permute(p) for a, p in column])
+    return torch.from_numpy(np.concatenate(arrays, axis=inverse[0])).permute(inverse)
 
 
 class InferenceServer:
@@ -282,7 +314,7 @@ class RemoteModel:
     def __call__(self, *tensors: Any) -> dict[str, Any]:
         import torch
 
-        arrays = tuple(t.numpy() for t in tensors)
+        arrays = tuple(_pack(t) for t in tensors)
         (_, outputs) = _ask(("infer", self.key, arrays, self.keep))
         return {k: torch.from_numpy(v) for k, v in outputs.items()}
 

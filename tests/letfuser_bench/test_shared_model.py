@@ -21,8 +21,11 @@ ROUTE_XML = ('<routes><route id="0" town="Town05">'
 
 
 def _inputs(seed: int) -> tuple[torch.Tensor, ...]:
+    """Network inputs laid out as :meth:`LeTFuserAgent.model_inputs` lays them out: the RGB strip
+    a channels-last view of an HWC image (a contiguous copy rounds otherwise in the convolutions)."""
     g = torch.Generator().manual_seed(seed)
-    return (torch.randint(0, 255, (1, 3, 160, 768), dtype=torch.uint8, generator=g),
+    hwc = torch.randint(0, 255, (160, 768, 3), dtype=torch.uint8, generator=g)
+    return (hwc.permute(2, 0, 1).unsqueeze(0),
             torch.rand(1, 1, 160, 768, generator=g) * 50, torch.randn(1, 2, generator=g) * 10,
             torch.rand(1, 1, generator=g) * 5, torch.randint(0, 4, (1,), generator=g))
 
@@ -132,3 +135,18 @@ def test_shared_network_runs_give_the_unshared_file(tmp_path: Path, capsys: pyte
         ids = [[r["route_id"] for r in d["_checkpoint"]["records"]] for d in (own, shared)]
         assert ids[0] == ids[1] and len(ids[0]) == 2
         assert np.isfinite([r["scores"]["score_composed"] for r in shared["_checkpoint"]["records"]]).all()
+
+
+def test_the_wire_keeps_values_shape_and_memory_layout() -> None:
+    from letfuser_bench.backends.inference import _pack, _unpack
+
+    hwc = torch.arange(2 * 4 * 5 * 3, dtype=torch.float32).view(2, 4, 5, 3)
+    tensors = {"contiguous": hwc.clone(), "channels_last": hwc.permute(0, 3, 1, 2),
+               "a slice": hwc[:, ::2], "scalar rows": torch.tensor([[1.5], [2.5]])}
+    for name, t in tensors.items():
+        for rows in ([t[:1]], [t[:1], t[1:]]):  # one request, and a batch of two
+            got = _unpack([_pack(r) for r in rows])
+            want = torch.cat(rows)
+            assert torch.equal(got, want), name
+            if want.is_contiguous(memory_format=torch.channels_last) and not want.is_contiguous():
+                assert got.stride() == want.stride(), name
