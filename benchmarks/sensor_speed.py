@@ -114,11 +114,20 @@ def load_town_scene(name: str, frames: int, seed: int) -> BenchScene:
 
 
 def _busy_route(name: str, plan_route) -> np.ndarray:
+    from letfuser_bench.envs.world.routing import RoutingError
     from letfuser_bench.envs.world.town import make_town
 
     town = make_town(name)
     j = next((j for j in town.graph.junctions if j.name == "J2_2"), town.graph.junctions[0])
-    return plan_route(town, np.array([j.pos + [-1.75, 60.0], j.pos + [-1.75, -60.0]]))
+    # northbound through it; where no street leaves it southwards (an edge junction), the next way that exists
+    ways = (([-1.75, 60.0], [-1.75, -60.0]), ([1.75, -60.0], [1.75, 60.0]), ([-60.0, 1.75], [60.0, 1.75]),
+            ([60.0, -1.75], [-60.0, -1.75]))
+    for k, (a, b) in enumerate(ways):
+        try:
+            return plan_route(town, np.array([j.pos + a, j.pos + b]))
+        except RoutingError:
+            if k == len(ways) - 1:
+                raise
 
 
 def full_env_rates(town: str, steps: int, seed: int) -> tuple[float, float]:

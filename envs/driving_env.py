@@ -541,7 +541,8 @@ class DrivingEnv(gym.Env):
     def kinematics(self) -> EgoKinematics:
         """The ego as the sensors see it."""
         s = self.world.ego.state
-        return EgoKinematics(s.x, s.y, 0.0, s.yaw, s.speed, s.accel, s.lateral_accel, s.yaw_rate)
+        return EgoKinematics(s.x, s.y, s.z, s.yaw, s.speed, s.accel, s.lateral_accel, s.yaw_rate, s.pitch, s.roll,
+                             s.pitch_rate, s.roll_rate)
 
     def read_sensors(self) -> dict[str, tuple[int, Any]]:
         """The leaderboard ``input_data`` of the env's sensor suite for the current tick."""

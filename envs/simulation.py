@@ -108,7 +108,7 @@ class World:
         self.rng = np.random.default_rng(self.seed)
         self.traffic = Traffic(self.town, self.rng, self.density)
         self.ego_params = ego_params or EgoParams()
-        self.ego = EgoVehicle(EgoState(0.0, 0.0, 0.0, 0.0), self.ego_params)
+        self.ego = EgoVehicle(EgoState(0.0, 0.0, 0.0, 0.0), self.ego_params, self.town.ground)
         self.time = 0.0
         self.frame = 0
         self.extra_obstacles: list[ObstacleEntry] = []
@@ -121,13 +121,13 @@ class World:
     # ------------------------------------------------------------------ life cycle
     def reset(self, ego: EgoState) -> None:
         """Place the ego and populate the traffic around it (time 0)."""
-        self.ego = EgoVehicle(ego, self.ego_params)
+        self.ego = EgoVehicle(ego, self.ego_params, self.town.ground)
         self.time = 0.0
         self.frame = 0
         self.props = []
         self.extra_obstacles = []
         self._locate_ego()
-        self.traffic.reset(self.ego.state.position, self._ego_obstacles())
+        self.traffic.reset(self.ego.state.position, self._ego_obstacles(), ego_yaw=self.ego.state.yaw)
 
     def step(self, steer: float, throttle: float, brake: float) -> StepReport:
         """Advance the world by one tick of :data:`DT` under the ego's control."""
@@ -144,7 +144,7 @@ class World:
         occupied = [self.ego_lane] if self.ego_lane >= 0 and self.town.lanes.junction[self.ego_lane] >= 0 else []
         if self.ego_intent >= 0:
             occupied.append(self.ego_intent)
-        self.traffic.step(DT, self.ego.state.position, obstacles, occupied)
+        self.traffic.step(DT, self.ego.state.position, obstacles, occupied, ego_yaw=self.ego.state.yaw)
         report.collisions = self.ego_collisions()
         solid = [c for c in report.collisions if c.cls != CollisionClass.PEDESTRIAN]
         if solid:
@@ -318,14 +318,17 @@ class World:
         return out
 
     def boxes(self, include_ego: bool = False) -> BoxSet:
-        """Everything dynamic to render: NPCs, pedestrians, traffic-light lamps (and the ego)."""
-        parts = [self.traffic.boxes(), self.town.scenery.light_boxes(self.traffic.lights.lane_state)]
+        """Everything dynamic to render: NPCs, pedestrians, traffic-light lamps (and the ego), standing
+        on the town's ground (the lamps and the ego are placed by the scenery and the ego itself)."""
+        ground = self.town.ground
+        parts = [ground.place(self.traffic.boxes()), self.town.scenery.light_boxes(self.traffic.lights.lane_state)]
         if self.props:
             parts.append(BoxSet(np.array([p.center for p in self.props]), np.zeros(len(self.props)),
                                 np.array([p.length for p in self.props]), np.array([p.width for p in self.props]),
                                 np.array([p.height for p in self.props]), np.array([p.yaw for p in self.props]),
                                 np.array([p.semantic for p in self.props], np.uint8),
                                 np.array([p.color for p in self.props], np.uint8)))
+            parts[-1] = ground.place(parts[-1])
         if include_ego:
             parts.append(self.ego.boxes())
         return BoxSet.concat(parts)

@@ -7,16 +7,25 @@ that the steady speed is a steep, non-linear function of throttle, with a lag,
 drivetrain losses, air drag and brakes up to the tyres' grip; the car never
 reverses. :class:`EgoParams` holds the constants, calibrated against what CARLA
 users report for the leaderboard's Lincoln MKZ (see ``docs/vehicle.md``).
+
+On a town with hills (:class:`~letfuser_bench.envs.world.terrain.Ground`) the
+car rides on the ground: its z, pitch and roll follow the ground under its
+centre, gravity pulls it along the slope (``g·sin(pitch)``, so it rolls
+downhill without throttle and needs more throttle uphill) and it covers
+``speed·cos(pitch)`` of ground plane per second. On flat ground every figure is
+exactly as without a ground.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from letfuser_bench.envs.sensors.transforms import rotation_matrix_rad
 from letfuser_bench.envs.world.geometry import BoxSet, box_corners_2d
 from letfuser_bench.envs.world.semantics import Tag
+from letfuser_bench.envs.world.terrain import GRAVITY, Ground
 
 __all__ = ["EgoParams", "EgoState", "EgoVehicle"]
 
@@ -91,6 +100,8 @@ class EgoState:
         accel: longitudinal acceleration [m/s²]; lateral_accel: [m/s²]; yaw_rate: [rad/s].
         steer_angle: front-wheel angle [rad].
         z: ground height [m]; engine_throttle: the engine's lagged throttle response [0, 1].
+        pitch, roll: attitude of the body on the ground [rad], CARLA signs (nose up, right side
+            down); pitch_rate, roll_rate: their change over the last step [rad/s]. All 0 on flat ground.
     """
 
     x: float
@@ -103,6 +114,10 @@ class EgoState:
     steer_angle: float = 0.0
     z: float = 0.0
     engine_throttle: float = 0.0
+    pitch: float = 0.0
+    roll: float = 0.0
+    pitch_rate: float = 0.0
+    roll_rate: float = 0.0
 
     @property
     def position(self) -> np.ndarray:
@@ -117,13 +132,24 @@ class EgoVehicle:
     """Integrates the ego's motion at a fixed step.
 
     Args:
-        state: initial state.
+        state: initial state (on a hilly ``ground`` its z, pitch and roll are set from the ground).
         params: vehicle constants.
+        ground: the town's ground; None or flat: the plane z = 0.
     """
 
-    def __init__(self, state: EgoState, params: EgoParams | None = None) -> None:
+    def __init__(self, state: EgoState, params: EgoParams | None = None, ground: Ground | None = None) -> None:
         self.params = params or EgoParams()
-        self.state = state
+        self.ground = ground if ground is not None and not ground.flat else None
+        self.state = self._on_ground(state, state.x, state.y, state.yaw, None) if self.ground else state
+
+    def _on_ground(self, s: EgoState, x: float, y: float, yaw: float, dt: float | None) -> EgoState:
+        """``s`` with z, pitch and roll of the ground at (x, y) [m] heading ``yaw`` [rad]; their rates
+        over ``dt`` [s] (None: 0)."""
+        xy = np.array([x, y])
+        pitch, roll = (float(a) for a in self.ground.attitude(xy, yaw))
+        pr = 0.0 if dt is None else (pitch - s.pitch) / dt
+        rr = 0.0 if dt is None else (roll - s.roll) / dt
+        return replace(s, z=float(self.ground.height(xy)), pitch=pitch, roll=roll, pitch_rate=pr, roll_rate=rr)
 
     # -------------------------------------------------------------- geometry
     def rear_axle(self) -> np.ndarray:
@@ -141,6 +167,8 @@ class EgoVehicle:
     def boxes(self, color: tuple[int, int, int] = (20, 90, 200)) -> BoxSet:
         """Body and cabin boxes for rendering (e.g. in other agents' cameras or top-down)."""
         s, p = self.state, self.params
+        if self.ground is not None:
+            return self._boxes_on_ground(color)
         c = np.array([[s.x, s.y]])
         body = BoxSet(c, np.zeros(1), np.array([p.length]), np.array([p.width]), np.array([0.55 * p.height]),
                       np.array([s.yaw]), np.array([Tag.VEHICLE], np.uint8), np.array([color], np.uint8))
@@ -149,16 +177,32 @@ class EgoVehicle:
                        np.array([Tag.VEHICLE], np.uint8), np.array([[int(v * 0.6) for v in color]], np.uint8))
         return BoxSet.concat([body, cabin])
 
+    def _boxes_on_ground(self, color: tuple[int, int, int]) -> BoxSet:
+        """The body and cabin of :meth:`boxes` standing on the ground, pitched and rolled with it."""
+        s, p = self.state, self.params
+        r = rotation_matrix_rad(s.roll, s.pitch, s.yaw)
+        base = np.array([s.x, s.y, s.z])
+        cabin = base + r @ np.array([-0.3, 0.0, 0.55 * p.height])  # the cabin's bottom centre
+        return BoxSet(np.array([base[:2], cabin[:2]]), np.array([s.z, cabin[2]]),
+                      np.array([p.length, 0.55 * p.length]), np.array([p.width, 0.92 * p.width]),
+                      np.array([0.55 * p.height, 0.45 * p.height]), np.full(2, s.yaw),
+                      np.full(2, Tag.VEHICLE, np.uint8),
+                      np.array([color, [int(v * 0.6) for v in color]], np.uint8),
+                      pitch=np.full(2, s.pitch), roll=np.full(2, s.roll))
+
     # -------------------------------------------------------------- dynamics
-    def longitudinal_accel(self, speed: float, engine_throttle: float, brake: float) -> float:
-        """Acceleration [m/s²] at ``speed`` [m/s] (≥ 0) under lagged throttle and brake.
+    def longitudinal_accel(self, speed: float, engine_throttle: float, brake: float, grade_pull: float = 0.0) -> float:
+        """Acceleration [m/s²] at ``speed`` [m/s] (≥ 0) under lagged throttle and brake, with
+        ``grade_pull`` = g·sin(pitch) [m/s²] the slope's pull against the motion (negative downhill).
 
         At standstill the result is never negative (the car does not reverse) and is zero
-        unless the drive beats the losses and the brake.
+        unless the drive (and a downhill's pull) beats the losses and the brake.
         """
         p = self.params
         engine = max(engine_throttle * p.drive_accel - p.engine_damping(engine_throttle) * speed, -p.max_engine_brake)
         acc = engine - p.drivetrain_loss - p.air_drag * speed * speed - brake * p.max_brake
+        if grade_pull != 0.0:
+            acc -= grade_pull
         if speed <= 0.0:
             return max(acc, 0.0)
         return max(acc, -p.max_decel)
@@ -177,10 +221,13 @@ class EgoVehicle:
         delta = s.steer_angle + (target - s.steer_angle) * alpha
         beta = 1.0 - math.exp(-dt / p.throttle_time_constant)
         engine = s.engine_throttle + (throttle - s.engine_throttle) * beta
-        acc = self.longitudinal_accel(v, engine, brake)
+        pull = GRAVITY * math.sin(s.pitch) if self.ground is not None else 0.0
+        acc = self.longitudinal_accel(v, engine, brake, pull)
         v_new = max(v + acc * dt, 0.0)
         acc_eff = (v_new - v) / dt
         v_mid = 0.5 * (v + v_new)
+        if self.ground is not None:
+            v_mid *= math.cos(s.pitch)  # ground-plane share of the motion along the slope
         # kinematic bicycle about the rear axle, then back to the body centre
         yaw_rate = v_mid * math.tan(delta) / p.wheelbase
         yaw_new = s.yaw + yaw_rate * dt
@@ -190,8 +237,9 @@ class EgoVehicle:
         rear = rear + v_mid * dt * np.array([math.cos(h_mid), math.sin(h_mid)])
         centre = rear + back * np.array([math.cos(yaw_new), math.sin(yaw_new)])
         yaw_new = float((yaw_new + math.pi) % (2 * math.pi) - math.pi)
-        self.state = EgoState(float(centre[0]), float(centre[1]), yaw_new, v_new, acc_eff, v_mid * yaw_rate, yaw_rate,
-                              delta, s.z, engine)
+        new = EgoState(float(centre[0]), float(centre[1]), yaw_new, v_new, acc_eff, v_mid * yaw_rate, yaw_rate,
+                       delta, s.z, engine, s.pitch, s.roll)
+        self.state = self._on_ground(new, new.x, new.y, new.yaw, dt) if self.ground is not None else new
         return self.state
 
     def stop_against(self, x: float, y: float, yaw: float, dt: float, speed_before: float) -> None:
@@ -200,5 +248,6 @@ class EgoVehicle:
         slide along the obstacle). ``speed_before`` [m/s] is the speed at the start of the tick,
         so that the reported acceleration is the tick's mean."""
         s = self.state
-        self.state = EgoState(float(x), float(y), float(yaw), 0.0, -speed_before / dt, 0.0, 0.0, s.steer_angle, s.z,
-                              s.engine_throttle)
+        new = EgoState(float(x), float(y), float(yaw), 0.0, -speed_before / dt, 0.0, 0.0, s.steer_angle, s.z,
+                       s.engine_throttle, s.pitch, s.roll)
+        self.state = self._on_ground(new, new.x, new.y, new.yaw, None) if self.ground is not None else new

@@ -12,7 +12,10 @@ edge). One :meth:`VehicleFleet.step` advances every vehicle at once:
   yellow light, a stop sign, a pedestrian on a crosswalk, and a junction whose
   conflicting connector lanes are occupied;
 * MOBIL lane changes are evaluated for a few vehicles per tick (each vehicle
-  about once a second);
+  about once a second); a vehicle that changes lane follows a smooth path from
+  the old lane's centre to the new one's (:func:`lane_change_profile`, over
+  :data:`LANE_CHANGE_DURATION` at the speed it starts with), heading along the
+  path's tangent;
 * vehicles pick a random successor lane when they enter a lane (routes through
   junctions), seeded from the world's generator.
 """
@@ -32,18 +35,57 @@ from letfuser_bench.envs.world.signals import LightState, TrafficLights
 
 PEDAL_CYCLE_LENGTH = 2.1  #: [m] a cyclist travels per crank turn (drawn pedalling, detailed look)
 
-__all__ = ["VehicleFleet", "ObstacleEntry", "IDM_DELTA"]
+__all__ = ["VehicleFleet", "ObstacleEntry", "IDM_DELTA", "LANE_CHANGE_DURATION", "LANE_CHANGE_MAX_HEADING",
+           "PULL_IN_MAX_HEADING", "lane_change_profile", "manoeuvre_length"]
 
 IDM_DELTA = 4.0  #: IDM acceleration exponent [-]
 MAX_BRAKE = 9.0  #: emergency deceleration limit of NPCs [m/s²]
 YELLOW_DECEL = 3.5  #: a vehicle stops at yellow if it can with this deceleration [m/s²]
-LANE_CHANGE_SPEED = 1.0  #: lateral speed while changing lane [m/s]
+#: nominal duration of a lane change [s], at the speed it starts with: lane changes observed in
+#: traffic take several seconds (Toledo & Zohar, "Modeling duration of lane changes", TRR 1999,
+#: 2007, from NGSIM trajectories); 3 s is the brisk end, which keeps a change within the
+#: free length of a town's street lane
+LANE_CHANGE_DURATION = 3.0
+#: steepest heading to the lane [rad] of a lane change's path: a slow vehicle's change gets
+#: longer rather than steeper (a 3.5 m change then needs 37 m), so the yaw stays within a
+#: few degrees of the lane at any speed, as in a change on a public road
+LANE_CHANGE_MAX_HEADING = math.radians(10.0)
+#: steepest heading [rad] when an offset set from outside relaxes to the lane's centre (a van
+#: pulling off the kerb into its lane, 1WA S6): a low-speed manoeuvre, steered more sharply
+PULL_IN_MAX_HEADING = math.radians(25.0)
+#: a lane change is begun only if it is complete this far before its lane ends [m]
+LANE_CHANGE_END_MARGIN = 5.0
+#: the largest slope d/dτ of :func:`lane_change_profile`'s easing (at τ = ½) [-]
+PROFILE_PEAK_SLOPE = 1.875
 LOOKAHEAD = 60.0  #: distance inspected for stop lines and crosswalks [m]
+CYCLIST_EDGE_GAP = 0.6  #: a cyclist's centre rides this far inside its lane's right edge [m]
 SCRIPTED_ACCEL = 4.0  #: acceleration limit of a vehicle following a scripted speed (1WA actors) [m/s²]
 #: arc length given to a free-pose vehicle that is off every lane: it sorts after the end of
 #: its lane (lanes are shorter, keys are :data:`_KEY_SCALE` apart), where it leads no one [m]
 OFF_LANES_S = 5.0e4
 _KEY_SCALE = 1.0e5  #: lane id → sort-key offset (longer than any lane) [m]
+
+
+def lane_change_profile(progress: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Quintic easing of a lateral manoeuvre: ``(e, de/dτ)`` at ``progress`` τ ∈ [0, 1] [-].
+
+    ``e(τ) = 10τ³ − 15τ⁴ + 6τ⁵`` goes from 0 to 1 with zero slope and zero curvature at both
+    ends (the minimum-jerk path), so the lateral offset ``lat0 · (1 − e)`` leaves the old lane
+    and joins the new one tangentially; its slope peaks at :data:`PROFILE_PEAK_SLOPE` at τ = ½.
+    """
+    t = np.clip(np.asarray(progress, np.float64), 0.0, 1.0)
+    t2 = t * t
+    e = t2 * t * (10.0 + t * (-15.0 + 6.0 * t))
+    de = 30.0 * t2 * (1.0 - t) ** 2
+    return e, de
+
+
+def manoeuvre_length(offset: np.ndarray, speed: np.ndarray, max_heading: float = LANE_CHANGE_MAX_HEADING) -> np.ndarray:
+    """Path length [m] of a lateral manoeuvre over ``offset`` [m] begun at ``speed`` [m/s]:
+    :data:`LANE_CHANGE_DURATION` of travel, and at least what keeps the path's heading to the
+    lane within ``max_heading`` [rad]."""
+    steep = PROFILE_PEAK_SLOPE * np.abs(np.asarray(offset, np.float64)) / math.tan(max_heading)
+    return np.maximum(np.asarray(speed, np.float64) * LANE_CHANGE_DURATION, steep)
 
 
 @dataclass
@@ -85,7 +127,14 @@ class VehicleFleet:
         self.kind = np.zeros(n, np.int8)
         self.lane = np.zeros(n, np.int64)
         self.s = np.zeros(n)
-        self.lat = np.zeros(n)  # transient lane-change offset [m]
+        # transient lateral offset [m] (a lane change, or an offset set from outside, relaxing to 0):
+        # lat = lc_lat0 · (1 − e(lc_done / lc_length)) along lane_change_profile's easing
+        self.lat = np.zeros(n)
+        self.lc_lat0 = np.zeros(n)  # offset where the manoeuvre began [m]
+        self.lc_length = np.zeros(n)  # path length of the manoeuvre [m]; 0: none in progress
+        self.lc_done = np.zeros(n)  # distance travelled since it began [m]
+        self.lat_slope = np.zeros(n)  # d lat / d s of the path now [-]
+        self._lat_set = np.zeros(n)  # lat as the fleet last wrote it (any other value was set from outside)
         self.lat_bias = np.zeros(n)  # permanent offset (cyclists) [m]
         self.v = np.zeros(n)
         self.a = np.zeros(n)
@@ -152,6 +201,13 @@ class VehicleFleet:
                 self.end_overlap[lane] = _overlap_length(L.polyline(lane)[::-1],
                                                          [L.polyline(c)[::-1] for c in merging], 2.2)
         self.is_connector = L.junction >= 0
+        # lanes whose heading turns anywhere along them (an offset line there is not parallel)
+        turn = np.abs(np.diff(np.unwrap(L.heading_samples)))
+        last = L.offset + L.count - 1
+        same_lane = np.ones(turn.size, bool)
+        same_lane[last[:-1]] = False  # the step from one lane's last sample to the next lane's first
+        self.curved = np.zeros(n, bool)
+        np.logical_or.at(self.curved, L.lane_of_sample[:-1][same_lane & (turn > 1e-6)], True)
         self.stop_junction = g.stop_line_junction
         kinds = np.array([j.kind for j in g.junctions] + ["none"])
         self.stop_kind = kinds[self.stop_junction]  # 'signal' / 'stop' / 'none'
@@ -197,8 +253,8 @@ class VehicleFleet:
         self.lane[i] = lane
         self.s[i] = s
         self.lat[i] = 0.0
-        w_lane = self.lanes.width[lane]
-        self.lat_bias[i] = (0.5 * w_lane - 0.6) if kind == Kind.CYCLIST else 0.0
+        self.lc_lat0[i] = self.lc_length[i] = self.lc_done[i] = self.lat_slope[i] = self._lat_set[i] = 0.0
+        self.lat_bias[i] = self.lane_offset(kind, lane)
         self.length[i], self.width[i], self.height[i] = spec.length, spec.width, spec.height
         self.v0_factor[i] = r.uniform(*spec.speed_factor)
         self.v_max[i] = spec.max_speed if kind != Kind.CYCLIST else r.uniform(4.0, spec.max_speed)
@@ -229,6 +285,11 @@ class VehicleFleet:
         self.paths.pop(i, None)
         self._update_pose(np.array([i]))
         return i
+
+    def lane_offset(self, kind: Kind | int, lane: int) -> float:
+        """Where a vehicle of ``kind`` keeps on ``lane`` [m right of its centre]: cyclists ride
+        :data:`CYCLIST_EDGE_GAP` inside the right edge, motor vehicles on the centre."""
+        return float(0.5 * self.lanes.width[lane] - CYCLIST_EDGE_GAP) if kind == Kind.CYCLIST else 0.0
 
     def set_path(self, slot: int, lanes: list[int]) -> None:
         """Make vehicle ``slot`` take ``lanes`` (successors of its current lane, in order) next."""
@@ -334,6 +395,9 @@ class VehicleFleet:
             return
         L = self.lanes
         obstacles = obstacles or []
+        moved = self.lat[idx] != self._lat_set[idx]
+        if moved.any():  # an offset set from outside (a scripted actor) relaxes to the lane's centre
+            self._begin_manoeuvre(idx[moved], self.lat[idx[moved]], PULL_IN_MAX_HEADING)
         lane = self.lane[idx]
         s = self.s[idx]
         v = self.v[idx]
@@ -442,18 +506,68 @@ class VehicleFleet:
         # ---- integrate
         v_new = np.maximum(v + acc * dt, 0.0)
         ds = np.where(free, 0.0, np.maximum(0.5 * (v + v_new) * dt, 0.0))
+        ds = self._ground_step(idx, ds, free)
         self.v[idx] = v_new
         self.s[idx] = s + ds
-        # lane-change lateral relaxation
-        lat = self.lat[idx]
-        step_lat = np.minimum(np.abs(lat), LANE_CHANGE_SPEED * dt)
-        self.lat[idx] = lat - np.sign(lat) * step_lat
+        self._advance_manoeuvres(idx, ds)
         done_change = (np.abs(self.lat[idx]) < 0.8) & (self.prev_lane[idx] >= 0)
         self.prev_lane[idx[done_change]] = -1
         self._advance_lanes(idx[~free])
         if self.frame % 2 == 0:
             self._lane_changes(idx, order, skey, s_lane, e_s, e_half, e_v)
         self._update_pose(idx[~free])
+
+    def _ground_step(self, idx: np.ndarray, ds: np.ndarray, free: np.ndarray) -> np.ndarray:
+        """Arc lengths [m] to advance vehicles ``idx`` along their lanes so that none covers more
+        ground than ``ds`` [m], its speed's distance: a vehicle off its lane's centre (changing
+        lane, a cyclist at the right edge) runs on a longer line on the outside of a curve; one
+        secant step of the pose rule. (Across a straight lane a lane change's path is at most
+        1/cos(LANE_CHANGE_MAX_HEADING) − 1 = 1.5 % longer than the lane: left as it is.)"""
+        man = self.lc_length[idx] > 0.0
+        off = ~free & (ds > 0.0) & self.curved[self.lane[idx]] & (man | (self.lat_bias[idx] != 0.0))
+        if not off.any():
+            return ds
+        j = idx[off]
+        step = ds[off]
+        lat = self.lat[j]
+        man = man[off]
+        if man.any():
+            e, _ = lane_change_profile((self.lc_done[j] + step) / np.where(man, self.lc_length[j], 1.0))
+            lat = np.where(man, self.lc_lat0[j] * (1.0 - e), lat)
+        ahead = self.lanes.position(self.lane[j], self.s[j] + step, lat + self.lat_bias[j])
+        ground = np.hypot(ahead[:, 0] - self.x[j], ahead[:, 1] - self.y[j])
+        out = ds.copy()
+        out[off] = np.where(ground > step, step * step / np.maximum(ground, 1e-12), step)
+        return out
+
+    def _begin_manoeuvre(self, slots: np.ndarray, lat0: np.ndarray, max_heading: float) -> None:
+        """Start relaxing vehicles ``slots`` from lateral offset ``lat0`` [m] to the lane's centre
+        along :func:`lane_change_profile` over :func:`manoeuvre_length` at their speed now."""
+        lat0 = np.asarray(lat0, np.float64)
+        self.lat[slots] = lat0
+        self._lat_set[slots] = lat0
+        self.lc_lat0[slots] = lat0
+        self.lc_done[slots] = 0.0
+        self.lc_length[slots] = np.where(lat0 != 0.0, manoeuvre_length(lat0, self.v[slots], max_heading), 0.0)
+        self.lat_slope[slots] = 0.0
+
+    def _advance_manoeuvres(self, idx: np.ndarray, ds: np.ndarray) -> None:
+        """Move the lateral offsets of vehicles ``idx`` that travelled ``ds`` [m] along their
+        manoeuvre's path: progress is distance, so a vehicle that stops stands still (it never
+        slides sideways) and keeps the path's heading."""
+        on = self.lc_length[idx] > 0.0
+        if not on.any():
+            return
+        j = idx[on]
+        self.lc_done[j] += ds[on]
+        progress = self.lc_done[j] / self.lc_length[j]
+        e, de = lane_change_profile(progress)
+        lat0 = self.lc_lat0[j]
+        done = progress >= 1.0
+        self.lat[j] = np.where(done, 0.0, lat0 * (1.0 - e))
+        self.lat_slope[j] = np.where(done, 0.0, -lat0 * de / self.lc_length[j])
+        self.lc_length[j[done]] = 0.0
+        self._lat_set[j] = self.lat[j]
 
     def _key_positions(self, lane: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         L = self.lanes
@@ -611,12 +725,15 @@ class VehicleFleet:
                     self.paths.pop(int(i), None)
                     self.next_lane2[i] = self._pick_successor(self.next_lane[i]) if self.next_lane[i] >= 0 else -1
                 self.prev_lane[i] = -1
-                self.lat[i] = 0.0
                 self.stopped_at_sign[i] = False
                 self.released[i] = False
                 self.stop_time[i] = np.inf
                 if self.kind[i] == Kind.CYCLIST:
-                    self.lat_bias[i] = 0.5 * L.width[nl] - 0.6
+                    bias = self.lane_offset(Kind.CYCLIST, nl)
+                    if bias != self.lat_bias[i]:  # a lane of another width: ease over to the new edge
+                        slot = np.array([i])
+                        self._begin_manoeuvre(slot, self.lat[slot] + self.lat_bias[i] - bias, PULL_IN_MAX_HEADING)
+                        self.lat_bias[i] = bias
 
     def _lane_changes(self, idx, order, skey, s_lane, e_s, e_half, e_v) -> None:
         L = self.lanes
@@ -624,6 +741,7 @@ class VehicleFleet:
         sel &= ~self.hold_lane[idx] & ~self.free_pose[idx]
         sel &= np.array([int(i) not in self.paths for i in idx], bool) if self.paths else True
         sel &= (self.kind[idx] != Kind.CYCLIST) & (self.prev_lane[idx] < 0) & ~self.is_connector[self.lane[idx]]
+        sel &= (self.lc_length[idx] == 0.0) & (self.lat[idx] == 0.0)
         sel &= (L.length[self.lane[idx]] - self.s[idx] > 35.0) & (self.s[idx] > 8.0)
         for k in np.flatnonzero(sel):
             i = idx[k]
@@ -665,12 +783,21 @@ class VehicleFleet:
                 if gain > best_gain:
                     best, best_gain = target, gain
             if best >= 0:
-                s_new = self.s[i] * L.length[best] / L.length[lane]
-                side = -1.0 if best == L.left[lane] else 1.0
+                # the target lane's coordinates of where the vehicle is: it starts from there
+                # (no jump where the lanes are not equally long, on a curve)
+                here = L.position(np.array([lane]), np.array([self.s[i]]), self.lat[i] + self.lat_bias[i])[0]
+                t_lane, s_new, lat0, _dist = L.project(here, lanes=np.array([best]))
+                if t_lane != best:
+                    side = -1.0 if best == L.left[lane] else 1.0
+                    s_new = self.s[i] * L.length[best] / L.length[lane]
+                    lat0 = -side * 0.5 * (L.width[lane] + L.width[best])
+                length = float(manoeuvre_length(np.array([lat0]), np.array([self.v[i]]))[0])
+                if L.length[best] - s_new < length + LANE_CHANGE_END_MARGIN:
+                    continue  # it would not be complete before the lane ends
                 self.prev_lane[i] = lane
                 self.lane[i] = best
                 self.s[i] = s_new
-                self.lat[i] = -side * 0.5 * (L.width[lane] + L.width[best])
+                self._begin_manoeuvre(np.array([i]), np.array([lat0]), LANE_CHANGE_MAX_HEADING)
                 self.next_lane[i] = self._pick_successor(best)
                 self.next_lane2[i] = self._pick_successor(self.next_lane[i]) if self.next_lane[i] >= 0 else -1
 
@@ -678,8 +805,8 @@ class VehicleFleet:
         pos, h = self.lanes.pose(self.lane[idx], self.s[idx], self.lat[idx] + self.lat_bias[idx])
         self.x[idx] = pos[:, 0]
         self.y[idx] = pos[:, 1]
-        lat_rate = -np.sign(self.lat[idx]) * np.where(np.abs(self.lat[idx]) > 1e-3, LANE_CHANGE_SPEED, 0.0)
-        self.yaw[idx] = h + np.arctan2(lat_rate, np.maximum(self.v[idx], 1.0)) * (self.v[idx] > 0.5)
+        # the path's tangent: lateral offsets grow to the right, as headings do (x east, y south)
+        self.yaw[idx] = h + np.arctan(self.lat_slope[idx])
 
 
 def _overlap_length(poly: np.ndarray, others: list[np.ndarray], tol: float) -> float:

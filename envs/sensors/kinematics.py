@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from letfuser_bench.envs.sensors.transforms import Mount, rotation_matrix_rad
+from letfuser_bench.envs.world.terrain import GRAVITY
 
 __all__ = [
     "EgoKinematics",
@@ -32,8 +33,7 @@ __all__ = [
 ]
 
 EARTH_RADIUS_M: float = 6378137.0
-#: CARLA's IMU adds this to the world-frame z acceleration (so a car at rest reads az = +9.81).
-GRAVITY: float = 9.81
+# GRAVITY (terrain's): CARLA's IMU adds it to the world-frame z acceleration (a car at rest reads az = +9.81)
 TWO_PI = 2.0 * math.pi
 
 
@@ -50,6 +50,7 @@ class EgoKinematics:
             a car turning right at speed v, yaw rate r has accel_lat = v·r > 0.
         yaw_rate: d(yaw)/dt [rad/s]; positive turning right (clockwise from above).
         pitch, roll: attitude [rad], CARLA signs (nose up, right side down); 0 on flat towns.
+        pitch_rate, roll_rate: d(pitch)/dt, d(roll)/dt [rad/s] (riding over a hill); 0 on flat towns.
     """
 
     x: float
@@ -62,6 +63,8 @@ class EgoKinematics:
     yaw_rate: float = 0.0
     pitch: float = 0.0
     roll: float = 0.0
+    pitch_rate: float = 0.0
+    roll_rate: float = 0.0
 
     def rotation(self) -> np.ndarray:
         """(3, 3) world-from-vehicle rotation."""
@@ -127,9 +130,16 @@ def read_imu(ego: EgoKinematics, mount: Mount = _ORIGIN_MOUNT) -> np.ndarray:
     ax < 0; turning right at speed gives ay > 0). The acceleration of the
     mount point adds the centripetal term −r²·(mx, my) of a yaw rate r at
     mount offset (mx, my); the angular-acceleration term is neglected. The
-    gyroscope reads the body rate (0, 0, yaw_rate) in the sensor frame
-    (CARLA's left-handed frame: turning right gives gz > 0). The compass is
-    the heading of the sensor's forward axis, 0 = north (−y), clockwise.
+    gyroscope reads the body's angular velocity in the sensor frame, as
+    Unreal's physics reports it (CARLA's ``GetPhysicsAngularVelocityInRadians``
+    unrotated into the actor): on level ground (0, 0, yaw_rate) (turning right
+    gives gz > 0); on a hill the world yaw rate about z, the pitch rate about
+    the yawed right axis and the roll rate about the forward axis, with
+    Unreal's rotator signs (a positive pitch is a rotation of −pitch about y,
+    a positive roll of −roll about x), expressed in the pitched and rolled
+    frame. On a slope gravity also shows in ax and ay (nose up at rest reads
+    ax = +9.81·sin(pitch)). The compass is the heading of the sensor's
+    forward axis, 0 = north (−y), clockwise.
     """
     r_wv = ego.rotation()
     r_vs = mount.rotation()
@@ -137,7 +147,13 @@ def read_imu(ego: EgoKinematics, mount: Mount = _ORIGIN_MOUNT) -> np.ndarray:
     a_v = np.array([ego.accel_long - w * w * mount.x, ego.accel_lat - w * w * mount.y, 0.0])
     f_v = a_v + r_wv.T @ np.array([0.0, 0.0, GRAVITY])
     acc = r_vs.T @ f_v
-    gyro = r_vs.T @ np.array([0.0, 0.0, w])
+    if ego.pitch == 0.0 and ego.roll == 0.0 and ego.pitch_rate == 0.0 and ego.roll_rate == 0.0:
+        gyro = r_vs.T @ np.array([0.0, 0.0, w])
+    else:
+        cy, sy = math.cos(ego.yaw), math.sin(ego.yaw)
+        omega = (np.array([0.0, 0.0, w]) - ego.pitch_rate * np.array([-sy, cy, 0.0])
+                 - ego.roll_rate * r_wv[:, 0])
+        gyro = r_vs.T @ (r_wv.T @ omega)
     fwd = r_wv @ r_vs[:, 0]
     compass = compass_from_yaw(math.atan2(fwd[1], fwd[0])) if abs(fwd[0]) + abs(fwd[1]) > 1e-12 else 0.0
     return np.array([acc[0], acc[1], acc[2], gyro[0], gyro[1], gyro[2], compass], np.float64)

@@ -350,18 +350,23 @@ def box_geometry(boxes):
     """World corners (N, 8, 3) and quad normals (N, 6, 3) of oriented boxes.
 
     ``boxes`` is (N, 7): centre x, centre y, bottom z, length, width, height,
-    yaw [m, rad].
+    yaw [m, rad]; or (N, 9) with pitch and roll [rad] (CARLA signs, about the
+    bottom centre) added: a box on a slope.
     """
     n = boxes.shape[0]
     corners = np.empty((n, 8, 3), np.float64)
     normals = np.empty((n, 6, 3), np.float64)
     sl = (1.0, 1.0, -1.0, -1.0)
     sw = (-1.0, 1.0, 1.0, -1.0)
+    tilted = boxes.shape[1] >= 9
     for b in range(n):
         bx, by, bz, ln, wd, ht, yaw = (boxes[b, 0], boxes[b, 1], boxes[b, 2], boxes[b, 3],
                                        boxes[b, 4], boxes[b, 5], boxes[b, 6])
         c = math.cos(yaw)
         s = math.sin(yaw)
+        if tilted and (boxes[b, 7] != 0.0 or boxes[b, 8] != 0.0):
+            _tilted_box(bx, by, bz, ln, wd, ht, c, s, boxes[b, 7], boxes[b, 8], corners[b], normals[b])
+            continue
         for k in range(4):
             lx = sl[k] * 0.5 * ln
             ly = sw[k] * 0.5 * wd
@@ -380,6 +385,36 @@ def box_geometry(boxes):
             normals[b, q, 1] = s * f + c * rr
             normals[b, q, 2] = BOX_NORMALS[q, 2]
     return corners, normals
+
+
+@njit(cache=True)
+def _tilted_box(bx, by, bz, ln, wd, ht, cy, sy, pitch, roll, corners, normals):
+    """Corners (8, 3) and quad normals (6, 3) of one box pitched and rolled about its bottom centre
+    (the rotation of :func:`~letfuser_bench.envs.sensors.transforms.rotation_matrix_rad`)."""
+    cp = math.cos(pitch)
+    sp = math.sin(pitch)
+    cr = math.cos(roll)
+    sr = math.sin(roll)
+    r00, r01, r02 = cp * cy, cy * sp * sr - sy * cr, -(cy * sp * cr + sy * sr)
+    r10, r11, r12 = cp * sy, sy * sp * sr + cy * cr, cy * sr - sy * sp * cr
+    r20, r21, r22 = sp, -cp * sr, cp * cr
+    sl = (1.0, 1.0, -1.0, -1.0)
+    sw = (-1.0, 1.0, 1.0, -1.0)
+    for k in range(4):
+        lx = sl[k] * 0.5 * ln
+        ly = sw[k] * 0.5 * wd
+        for top in range(2):
+            lz = ht if top else 0.0
+            corners[k + 4 * top, 0] = bx + r00 * lx + r01 * ly + r02 * lz
+            corners[k + 4 * top, 1] = by + r10 * lx + r11 * ly + r12 * lz
+            corners[k + 4 * top, 2] = bz + r20 * lx + r21 * ly + r22 * lz
+    for q in range(6):
+        f = BOX_NORMALS[q, 0]
+        rr = BOX_NORMALS[q, 1]
+        u = BOX_NORMALS[q, 2]
+        normals[q, 0] = r00 * f + r01 * rr + r02 * u
+        normals[q, 1] = r10 * f + r11 * rr + r12 * u
+        normals[q, 2] = r20 * f + r21 * rr + r22 * u
 
 
 @njit(cache=True, inline="always")

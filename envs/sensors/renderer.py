@@ -45,6 +45,10 @@ APPEARANCES: tuple[str, ...] = ("detailed", "flat")
 DEFAULT_APPEARANCE: str = "detailed"
 STATIC_SHADOW_RES: float = 0.5  #: [m] cell of the per-lighting building / tree shadow map
 SHADOW_CASTER_MIN_Z: float = 1.0  #: [m] roof and canopy faces above this cast ground shadows
+FLOOR_CELL: float = 8.0  #: [m] cell of the ground-height lookup that puts shadow casters on a hilly ground
+HILLY_MIN_Z: float = 0.5
+"""[m] a scene whose road, sidewalk or terrain faces stray farther than this from z = 0 lies on
+hills: its shadow casters stand on the ground under them, not on z = 0 (flat scenes: kerbs at 0.15)."""
 _CACHED_SHADOW_MAPS = 4
 
 
@@ -170,7 +174,30 @@ class PreparedScene:
         cast &= (self.flay == 0) & (fv[:, :, 2].max(axis=1) > SHADOW_CASTER_MIN_Z) if n else cast
         self._caster_tris = np.ascontiguousarray(fv[cast][:, :, :2]) if n else np.zeros((0, 3, 2))
         self._caster_tops = np.ascontiguousarray(fv[cast][:, :, 2].max(axis=1)) if n else np.zeros(0)
+        if n:
+            self._caster_tops -= self._floor_under(self._caster_tris.mean(axis=1))
         self._shadow_maps: dict[tuple[float, ...], tuple[np.ndarray, float, float]] = {}
+
+    def _floor_under(self, xy: np.ndarray) -> np.ndarray | float:
+        """Ground height [m] under points (K, 2) [m]: the lowest road, sidewalk or terrain face in
+        their :data:`FLOOR_CELL` cell (0 where none, and 0 for a flat scene, unchanged)."""
+        ground = np.isin(self.fsem, (Tag.ROAD, Tag.SIDEWALK, Tag.TERRAIN)) & (self.flay == 0)
+        z = self.fv[ground][:, :, 2].min(axis=1)
+        if z.size == 0 or np.abs(z).max() <= HILLY_MIN_Z or xy.shape[0] == 0:
+            return 0.0
+        cen = self.fv[ground][:, :, :2].mean(axis=1)
+        lo = np.minimum(cen.min(axis=0), xy.min(axis=0))
+        shape = (np.maximum(cen.max(axis=0), xy.max(axis=0)) - lo) // FLOOR_CELL + 1
+        nx = int(shape[0])
+
+        def cell(p: np.ndarray) -> np.ndarray:
+            q = ((p - lo) // FLOOR_CELL).astype(np.int64)
+            return q[:, 1] * nx + q[:, 0]
+
+        floor = np.full(int(shape[0] * shape[1]), np.inf)
+        np.minimum.at(floor, cell(cen), z)
+        under = floor[cell(xy)]
+        return np.where(np.isfinite(under), under, 0.0)
 
     def shadow_map(self, lighting: Lighting) -> tuple[np.ndarray, float, float, float]:
         """(grid (SY, SX) uint8, x0, y0, cell [m]) of the ground in the shadow of roofs and canopies.
@@ -269,6 +296,47 @@ def pack_boxes(boxes: BoxSet | None) -> tuple[np.ndarray, np.ndarray, np.ndarray
             np.ascontiguousarray(boxes.color, np.float32).reshape(-1, 3))
 
 
+_PARENT_STRIDE = 1.0e4
+"""[m] spacing of the actors' stand-in bottom heights when :func:`tilt_parts` finds which actor
+each shaped part belongs to (far above any part's offset from its actor's bottom)."""
+
+
+def tilt_parts(packed: np.ndarray, boxes: BoxSet, parts: np.ndarray, ref_x: float, ref_y: float,
+               lod_distance: float) -> np.ndarray:
+    """(M, 9) the shaped parts of :func:`expand_shapes` pitched and rolled with their actors.
+
+    Args:
+        packed: (N, 7) actor boxes of :func:`pack_boxes`; ``boxes`` the same with their pitch and roll.
+        parts: (M, 7) their parts; ref_x, ref_y, lod_distance: as given to ``expand_shapes``.
+
+    Each part keeps its offset from its actor's bottom centre in the actor's frame: the offset
+    is turned by the actor's attitude, and the part gets the actor's pitch and roll. Which actor
+    a part belongs to comes from a second expansion with the actors' bottoms set far apart
+    (parts are written actor by actor, each ``z0`` offset from its actor's).
+    """
+    probe = packed.copy()
+    probe[:, 2] = np.arange(len(packed)) * _PARENT_STRIDE
+    marked = expand_shapes(probe, np.ascontiguousarray(boxes.semantic, np.uint8),
+                           np.zeros((len(packed), 3), np.float32), boxes.shape, boxes.variant, boxes.phase,
+                           boxes.full_height, ref_x, ref_y, lod_distance)[0]
+    owner = np.rint(marked[:, 2] / _PARENT_STRIDE).astype(np.int64)
+    pitch, roll = boxes.pitch[owner], boxes.roll[owner]
+    yaw = packed[owner, 6]
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    d = parts[:, 0:3] - packed[owner, 0:3]
+    # offset in the actor's (level) frame, then through the full attitude
+    fx, fy, fz = cy * d[:, 0] + sy * d[:, 1], -sy * d[:, 0] + cy * d[:, 1], d[:, 2]
+    cp, sp, cr, sr = np.cos(pitch), np.sin(pitch), np.cos(roll), np.sin(roll)
+    out = np.empty((parts.shape[0], 9))
+    out[:, 0] = packed[owner, 0] + cp * cy * fx + (cy * sp * sr - sy * cr) * fy - (cy * sp * cr + sy * sr) * fz
+    out[:, 1] = packed[owner, 1] + cp * sy * fx + (sy * sp * sr + cy * cr) * fy + (cy * sr - sy * sp * cr) * fz
+    out[:, 2] = packed[owner, 2] + sp * fx - cp * sr * fy + cp * cr * fz
+    out[:, 3:7] = parts[:, 3:7]
+    out[:, 7] = pitch
+    out[:, 8] = roll
+    return out
+
+
 class CameraRenderer:
     """Renders any number of pinhole cameras of one resolution and fov in one njit call.
 
@@ -355,7 +423,8 @@ class CameraRenderer:
             positions: (C, 3) camera centres in the world [m].
             rotations: (C, 3, 3) world-from-camera rotations (columns: camera
                 forward, right, up in world coordinates).
-            boxes: the dynamic boxes of this frame (vehicles, walkers, lamps).
+            boxes: the dynamic boxes of this frame (vehicles, walkers, lamps); boxes with a
+                pitch or roll (on a hill) are drawn tilted about their bottom centre.
             lighting: frame lighting (default :data:`DEFAULT_LIGHTING`).
 
         Returns:
@@ -368,10 +437,17 @@ class CameraRenderer:
         pb, bsem, balb = pack_boxes(boxes)
         detail = self.appearance == "detailed"
         lt = lighting or DEFAULT_LIGHTING
+        tilted = boxes is not None and len(boxes) > 0 and bool(np.any(boxes.pitch) or np.any(boxes.roll))
         if detail and boxes is not None and len(boxes):
-            parts = expand_shapes(pb, bsem, balb, boxes.shape, boxes.variant, boxes.phase, boxes.full_height,
-                                  float(positions[:, 0].mean()), float(positions[:, 1].mean()), SHAPE_LOD_DISTANCE)
+            ref = (float(positions[:, 0].mean()), float(positions[:, 1].mean()), SHAPE_LOD_DISTANCE)
+            parts = expand_shapes(pb, bsem, balb, boxes.shape, boxes.variant, boxes.phase, boxes.full_height, *ref)
+            if tilted:
+                parts = (tilt_parts(pb, boxes, parts[0], *ref),) + tuple(parts[1:])
             pb, bsem, balb, emit, casters = (np.ascontiguousarray(a) for a in parts)
+        elif tilted:
+            pb = np.ascontiguousarray(np.column_stack([pb, boxes.pitch, boxes.roll]))
+            emit = np.zeros(pb.shape[0], np.uint8)
+            casters = np.zeros((0, 7))
         else:
             emit = np.zeros(pb.shape[0], np.uint8)
             casters = np.zeros((0, 7))

@@ -216,6 +216,9 @@ class BoxSet:
         phase: (N,) float64 walk / pedal cycle phase [rad] (optional, default 0).
         full_height: (N,) float64 height of a shaped actor's envelope above
             ``z0`` [m]; 0 means ``height`` (optional, default 0).
+        pitch, roll: (N,) float64 attitude [rad], CARLA signs (nose up, right
+            side down), about the bottom centre: a vehicle on a hill
+            (optional, default 0: level).
     """
 
     center: np.ndarray
@@ -230,6 +233,8 @@ class BoxSet:
     variant: np.ndarray | None = None
     phase: np.ndarray | None = None
     full_height: np.ndarray | None = None
+    pitch: np.ndarray | None = None
+    roll: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         n = int(np.asarray(self.center).reshape(-1, 2).shape[0])
@@ -238,6 +243,8 @@ class BoxSet:
         self.phase = np.zeros(n, np.float64) if self.phase is None else np.asarray(self.phase, np.float64)
         self.full_height = (np.zeros(n, np.float64) if self.full_height is None
                             else np.asarray(self.full_height, np.float64))
+        self.pitch = np.zeros(n, np.float64) if self.pitch is None else np.asarray(self.pitch, np.float64)
+        self.roll = np.zeros(n, np.float64) if self.roll is None else np.asarray(self.roll, np.float64)
 
     def __len__(self) -> int:
         return int(self.center.shape[0])
@@ -255,7 +262,7 @@ class BoxSet:
         return BoxSet(
             *(np.concatenate([getattr(s, f) for s in sets]) for f in
               ("center", "z0", "length", "width", "height", "yaw", "semantic", "color",
-               "shape", "variant", "phase", "full_height"))
+               "shape", "variant", "phase", "full_height", "pitch", "roll"))
         )
 
     def corners_2d(self) -> np.ndarray:

@@ -5,11 +5,20 @@ Each :class:`StaticObject` is the single source of truth for one thing in the
 world (a building, a pole, a guard-rail segment, a parked car); the mesh adds
 the ground-level surfaces that nothing can collide with (road, lane markings,
 sidewalks with kerbs, crosswalks, stop lines, terrain).
+
+On a town with hills (``Town.ground``) the surfaces are laid out in the plane,
+then split where they reach into a hill until the flat triangles stay within
+:data:`SURFACE_SAG` (the grass of the terrain and block interiors within
+:data:`TERRAIN_SAG`) of the ground, and draped over it; markings stand
+:data:`DECAL_LIFT` above the draped road. Objects stand level on the ground:
+each is raised by the lowest ground height under its footprint (a signal's
+pole, span, heads and lamps together, by the height at the pole). A flat town's
+mesh is built exactly as without a ground.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -20,6 +29,7 @@ from letfuser_bench.envs.world.network import SIGNAL, STOP, offset_polyline
 from letfuser_bench.envs.world.semantics import Tag
 from letfuser_bench.envs.world.sidewalks import KERB_HEIGHT, SIDEWALK_WIDTH
 from letfuser_bench.envs.world.signals import LightState
+from letfuser_bench.envs.world.terrain import Ground
 
 __all__ = ["StaticObject", "LightHead", "Scenery", "build_scenery"]
 
@@ -30,6 +40,20 @@ _KERB = (130, 128, 122)
 _POLE = (110, 112, 115)
 _RAIL = (175, 178, 182)
 _TRUNK = (90, 65, 40)
+TERRAIN_Z = -0.05  #: [m] the open terrain lies this far below the road, under everything
+SURFACE_SAG = 0.004
+"""[m] how far a draped road, sidewalk or kerb triangle may stray from the ground between its
+vertices (sets the longest edge on hills, :func:`surface_edge`: about 4.9 m on town06's 8 m hill)."""
+TERRAIN_SAG = 0.03
+"""[m] the same for the grass: the open terrain (3 cm, within its 5 cm below the road less the
+road's sag) and the block interiors (mostly under buildings); about 13.5 m edges."""
+COLLINEAR_TOL = 1e-3
+"""[m] an outline vertex closer than this to the line through its neighbours is dropped from a
+block interior's fill on hills (found blocks are sampled every 2 m, straight sides included)."""
+DECAL_LIFT = 0.01
+"""[m] markings stand this far above the draped road on hills (more than both surfaces' sags, so
+they win by depth; about a thermoplastic marking's thickness). 0 on flat towns, where they are
+coplanar and win by layer."""
 
 
 @dataclass(frozen=True)
@@ -153,7 +177,10 @@ def build_scenery(town) -> Scenery:
     x0, y0, x1, y1 = town.bounds
     pad = 300.0
     b.add_polygon(np.array([[x0 - pad, y0 - pad], [x1 + pad, y0 - pad], [x1 + pad, y1 + pad], [x0 - pad, y1 + pad]]),
-                  -0.05, Tag.TERRAIN, look.terrain_color)
+                  TERRAIN_Z, Tag.TERRAIN, look.terrain_color)
+    ground: Ground = town.ground
+    #: (first object, end object, first head, end head, pole xy) of each signal or sign assembly
+    assemblies: list[tuple[int, int, int, int, np.ndarray]] = []
 
     # ---- road surfaces and markings of streets
     for st in g.streets:
@@ -206,6 +233,7 @@ def build_scenery(town) -> Scenery:
             b.add_polygon(_ccw(sl), 0.0, Tag.ROADLINE, _WHITE, DECAL)
             side_pt = arm.point - n * (arm.half_width + 0.5) + d * 0.8
             yaw_face = math.atan2(d[1], d[0])  # faces the approaching traffic
+            first_obj, first_head = len(objects), len(heads)
             if j.kind == SIGNAL:
                 height = 5.2
                 objects.append(StaticObject("light_pole", Tag.POLE, tuple(side_pt), 0.25, 0.25, 0.0, 0.0, height + 0.4,
@@ -232,6 +260,7 @@ def build_scenery(town) -> Scenery:
                 objects.append(StaticObject("stop_sign", Tag.POLE, tuple(side_pt), 0.1, 0.1, 0.0, 0.0, 2.6, _POLE))
                 objects.append(StaticObject("stop_sign", Tag.TRAFFIC_SIGN, tuple(side_pt + d * 0.08), 0.06, 0.75,
                                             yaw_face, 1.9, 2.65, (200, 20, 20), collidable=False))
+            assemblies.append((first_obj, len(objects), first_head, len(heads), side_pt))
 
     # ---- crosswalk stripes
     for cw in town.sidewalks.crosswalks:
@@ -257,23 +286,28 @@ def build_scenery(town) -> Scenery:
         if blk.frontage is None:
             b.add_polygon(inner, KERB_HEIGHT, Tag.TERRAIN, _shade(look.terrain_color, 1.08))
         else:  # a found block may be concave: a fan would spill over the sidewalk
-            verts = np.column_stack([inner, np.full(len(inner), KERB_HEIGHT)])
-            b.add_triangles(verts, triangulate_polygon(inner), Tag.TERRAIN, _shade(look.terrain_color, 1.08))
+            # on hills, without its outline's collinear points: fewer slivers to split in the draping
+            fill = inner if ground.flat else drop_collinear(inner, COLLINEAR_TOL)
+            verts = np.column_stack([fill, np.full(len(fill), KERB_HEIGHT)])
+            b.add_triangles(verts, triangulate_polygon(fill), Tag.TERRAIN, _shade(look.terrain_color, 1.08))
         _furnish_block(objects, blk, look, rng)
 
     # ---- fences along the outside of the grid, trees outside
     _fences_and_outer_trees(objects, town, rng)
 
+    if not ground.flat:
+        objects, heads = _stand_on_ground(objects, heads, assemblies, ground)
+    ob = b if ground.flat else MeshBuilder()  # hills: the objects stay out of the draping
     for obj in objects:
         top = _shade(obj.color, 0.7) if obj.kind == "building" else None
-        _add_object(b, obj, top)
+        _add_object(ob, obj, top)
         if obj.kind == "tree":
             # canopy
-            b.add_box(obj.center[0], obj.center[1], obj.z1, 3.2, 3.2, 3.0, obj.yaw + 0.4, Tag.VEGETATION,
-                      _shade((70, 120, 45), 0.9 + 0.02 * (int(abs(7 * obj.center[0] + 13 * obj.center[1])) % 10)))
+            ob.add_box(obj.center[0], obj.center[1], obj.z1, 3.2, 3.2, 3.0, obj.yaw + 0.4, Tag.VEGETATION,
+                       _shade((70, 120, 45), 0.9 + 0.02 * (int(abs(7 * obj.center[0] + 13 * obj.center[1])) % 10)))
         if obj.kind == "lamp":
-            b.add_box(obj.center[0], obj.center[1], obj.z1 - 0.2, 0.6, 0.3, 0.2, obj.yaw, Tag.POLE, (200, 200, 180))
-    mesh = b.build()
+            ob.add_box(obj.center[0], obj.center[1], obj.z1 - 0.2, 0.6, 0.3, 0.2, obj.yaw, Tag.POLE, (200, 200, 180))
+    mesh = b.build() if ground.flat else concat_meshes([drape(b.build(), ground), ob.build()])
     coll = [o for o in objects if o.collidable]
     fp = Footprints(
         np.array([o.center for o in coll]).reshape(-1, 2), np.array([o.length for o in coll]),
@@ -281,6 +315,110 @@ def build_scenery(town) -> Scenery:
         np.full(len(coll), CollisionClass.LAYOUT, np.int8), np.arange(len(coll), dtype=np.int64),
     )
     return Scenery(objects, mesh, heads, StaticFootprints(fp), coll)
+
+
+def _stand_on_ground(objects: list[StaticObject], heads: list[LightHead],
+                     assemblies: list[tuple[int, int, int, int, np.ndarray]],
+                     ground: Ground) -> tuple[list[StaticObject], list[LightHead]]:
+    """Objects and lamp heads raised onto the ground: each object by the lowest ground height
+    under its footprint (corners and centre; level, never floating), each signal or sign
+    assembly together by the height at its pole."""
+    if not objects:
+        return objects, heads
+    centers = np.array([o.center for o in objects], np.float64)
+    corners = box_corners_2d(centers, np.array([o.length for o in objects]), np.array([o.width for o in objects]),
+                             np.array([o.yaw for o in objects]))
+    pts = np.concatenate([corners, centers[:, None]], axis=1)  # (N, 5, 2)
+    dz = ground.height(pts).min(axis=1)
+    heads = list(heads)
+    for o0, o1, h0, h1, pole in assemblies:
+        z = float(ground.height(np.asarray(pole, np.float64)))
+        dz[o0:o1] = z
+        for k in range(h0, h1):
+            h = heads[k]
+            heads[k] = replace(h, lamps=h.lamps + np.array([0.0, 0.0, z]))
+    return [replace(o, z0=o.z0 + float(d), z1=o.z1 + float(d)) for o, d in zip(objects, dz)], heads
+
+
+def surface_edge(curvature: np.ndarray | float, sag: np.ndarray | float) -> np.ndarray:
+    """Longest triangle edge [m] whose flat triangle strays at most ``sag`` [m] from a ground of
+    ``curvature`` [1/m] (inf where it is 0): a triangle of longest edge L under curvature κ strays
+    at most κ·L²/6 (κ·R²/2 with R the circumradius, at most L/√3 for an equilateral triangle)."""
+    k = np.asarray(curvature, np.float64)
+    return np.sqrt(6.0 * sag / np.where(k > 0.0, k, 1.0)) + np.where(k > 0.0, 0.0, np.inf)
+
+
+def drape(mesh: Mesh, ground: Ground, sag: float = SURFACE_SAG, terrain_sag: float = TERRAIN_SAG,
+          decal_lift: float = DECAL_LIFT) -> Mesh:
+    """Ground-level surfaces laid out in the plane, draped over ``ground``.
+
+    Faces reaching into a hill are split at the midpoint of their longest edge until that edge
+    is no longer than :func:`surface_edge` for ``sag`` (``terrain_sag`` for the faces tagged
+    terrain: the open terrain and the block interiors) and the hills the face reaches; then every vertex is raised
+    by the ground height under it (decals, ``layer > 0``, by ``decal_lift`` more). Splitting an
+    edge at its midpoint, a shared edge splits alike in both faces when it is the longest of each.
+
+    Returns:
+        A triangle soup (three vertices per face); faces keep their tag, colour and layer.
+    """
+    fv = np.asarray(mesh.vertices, np.float64)[np.asarray(mesh.faces, np.int64)]
+    src = np.arange(fv.shape[0])
+    face_sag = np.where(np.asarray(mesh.semantic) == Tag.TERRAIN, terrain_sag, sag)
+    done_v, done_s = [], []
+    while fv.shape[0]:
+        e = np.linalg.norm(fv[:, [1, 2, 0]] - fv, axis=2)  # edge k: vertex k to k+1
+        longest = np.argmax(e, axis=1)
+        kappa = ground.curvature_bound(fv[:, :, :2].min(axis=1), fv[:, :, :2].max(axis=1))
+        split = e.max(axis=1) > surface_edge(kappa, face_sag[src])
+        done_v.append(fv[~split])
+        done_s.append(src[~split])
+        fv, src, longest = fv[split], src[split], longest[split]
+        rows = np.arange(fv.shape[0])
+        a = fv[rows, longest]
+        b = fv[rows, (longest + 1) % 3]
+        c = fv[rows, (longest + 2) % 3]
+        m = 0.5 * (a + b)
+        fv = np.concatenate([np.stack([a, m, c], axis=1), np.stack([m, b, c], axis=1)])
+        src = np.concatenate([src, src])
+    fv = np.concatenate(done_v)
+    src = np.concatenate(done_s)
+    layer = np.asarray(mesh.layer)[src]
+    fv[:, :, 2] += ground.height(fv[:, :, :2]) + np.where(layer > 0, decal_lift, 0.0)[:, None]
+    n = fv.shape[0]
+    return Mesh(fv.reshape(-1, 3).astype(np.float32), np.arange(3 * n, dtype=np.int32).reshape(n, 3),
+                np.asarray(mesh.semantic)[src], np.asarray(mesh.color)[src], layer)
+
+
+def drop_collinear(poly: np.ndarray, tol: float) -> np.ndarray:
+    """A closed polygon (N, 2) [m] without the vertices that lie within ``tol`` [m] of the line
+    through their neighbours (dropped in passes over the even, then the odd positions, so that
+    no two neighbours go at once, until none is left to drop)."""
+    poly = np.asarray(poly, np.float64)
+    idle = 0
+    parity = 0
+    while len(poly) > 3 and idle < 2:
+        a, c = np.roll(poly, 1, axis=0), np.roll(poly, -1, axis=0)
+        ac = c - a
+        dist = np.abs(ac[:, 0] * (poly[:, 1] - a[:, 1]) - ac[:, 1] * (poly[:, 0] - a[:, 0])) / np.maximum(
+            np.linalg.norm(ac, axis=1), 1e-12)
+        k = np.arange(len(poly))
+        drop = (dist < tol) & (k % 2 == parity) & (k < len(poly) - len(poly) % 2)  # the last odd one neighbours 0
+        parity ^= 1
+        if not drop.any() or len(poly) - int(drop.sum()) < 3:
+            idle += 1
+            continue
+        idle = 0
+        poly = poly[~drop]
+    return poly
+
+
+def concat_meshes(meshes: list[Mesh]) -> Mesh:
+    """One mesh of several (faces in order)."""
+    offsets = np.cumsum([0] + [m.vertices.shape[0] for m in meshes[:-1]])
+    return Mesh(np.concatenate([m.vertices for m in meshes]).astype(np.float32),
+                np.concatenate([m.faces + o for m, o in zip(meshes, offsets)]).astype(np.int32),
+                np.concatenate([m.semantic for m in meshes]), np.concatenate([m.color for m in meshes]),
+                np.concatenate([m.layer for m in meshes]))
 
 
 def _ccw(quad: np.ndarray) -> np.ndarray:
