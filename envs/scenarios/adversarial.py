@@ -25,7 +25,9 @@ What each event does (leaderboard-1.0 scenario numbers; scenario_runner branch
    is removed only once out of the ego's view. **Jaywalker**: the same without the van.
 3. **S4** (VehicleTurningRoute): a cyclist (a fleet cyclist in free pose: bike and rider)
    crosses the ego's exit road after the turn, timed likewise.
-4. **S5** / **S6**: a broken-down van stands in the lane / a barrier intrudes into it.
+4. **S5** / **S6**: a broken-down van stands in the lane; a van stands half on the kerb,
+   :data:`S6_INTRUSION` into the lane (an ego on the lane's centre hits it), for
+   :data:`S6_DURATION`, then pulls into the lane and drives on.
 5. **S7** (OppositeVehicleRunningRedLight): a car on a crossing approach ignores its red
    light and is timed to reach the crossing point of the two paths with the ego; the ego's
    approach is held green.
@@ -94,7 +96,11 @@ CROSSER_LINGER = 30.0  #: it is removed at the latest this long after crossing [
 S5_DISTANCE = 35.0  #: [m]
 S5_DURATION = 25.0  #: the broken-down van stands this long [s]
 S6_DISTANCE = 30.0  #: [m]
-S6_INTRUSION = 0.25  #: how far the barrier reaches into the lane [m]
+#: how far the S6 van reaches into the lane from its right edge [m]: more than half the lane less
+#: half the ego (0.7 m in a 3.5 m lane for the 2.1 m wide ego), so an ego on the lane centre hits
+#: it, and little enough that a car hugging the left edge could squeeze by within the lane
+S6_INTRUSION = 1.1
+S6_DURATION = 20.0  #: the van stands this long, then pulls into the lane and drives on [s]
 STATIC_ACTIVATION_ETA = 3.0  #: a static obstacle "activates" when the ego is this many seconds away [s]
 
 # ---- S7 / S8 / S9 / DoubleGreen: junction actors
@@ -176,6 +182,7 @@ class ScenarioRunner:
         self.pending = sorted(events, key=lambda e: e.trigger)
         self.active: list[_Active] = []
         self.fired: list[tuple[float, str]] = []  # (time, type) for logs and tests
+        self.fired_events: list[ScenarioEvent] = []  # the same events, in firing order
         self.activations: list[Activation] = []
         self.rng = rng
         self._index = int(start_index)
@@ -191,6 +198,7 @@ class ScenarioRunner:
             ev = self.pending.pop(0)
             script = EVENT_HANDLERS[ev.type](self, ev, time)
             self.fired.append((time, ev.type))
+            self.fired_events.append(ev)
             if script is not None:
                 self.active.append(_Active(ev, time, script))
         for a in list(self.active):
@@ -411,10 +419,11 @@ class _Crosser(_Script):
             eta = runner.ego_front_distance(self.k_cross) / max(runner.ego_speed(), 1e-6)
             if runner.ego_moving() and 0.0 < eta <= t_to_path - SYNC_LAG:
                 self.activated = True
-            elif time - self.fired_at > GIVE_UP or runner.ego_front_distance(self.k_cross) < 0.0:
-                self._retire(runner)
-                return False
             else:
+                if time - self.fired_at > GIVE_UP or (runner.ego_front_distance(self.k_cross) < 0.0
+                                                      and runner.out_of_view(self.start)):
+                    self._retire(runner)  # it never started (the ego passed too slowly) and is out of view
+                    return False
                 self._place(runner, self.start, 0.0)
                 return True
         total = self.d_path + self.d_far + KERB_MARGIN
@@ -522,17 +531,40 @@ def _fire_s5(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script 
     return _Static(k_rear, (int(CollisionClass.VEHICLE), int(veh.uid[slot])), time, time + duration)
 
 
+@dataclass
+class _PartlyParked(_Static):
+    """S6's van: stands with its left side :data:`S6_INTRUSION` into the lane until ``until``,
+    then steers back onto the lane's centre (at the fleet's lane-change rate) and drives on."""
+
+    slot: int = -1
+    uid: int = -1
+
+    def run(self, runner: ScenarioRunner, time: float) -> bool:
+        veh = runner.world.traffic.vehicles
+        if not (veh.alive[self.slot] and veh.uid[self.slot] == self.uid):
+            return False
+        super().run(runner, time)
+        if time < self.until:
+            return True
+        veh.lat[self.slot] += veh.lat_bias[self.slot]  # the offset now relaxes to the centre as a lane change does
+        veh.lat_bias[self.slot] = 0.0
+        return False
+
+
 def _fire_s6(runner: ScenarioRunner, ev: ScenarioEvent, time: float) -> _Script | None:
     k = runner.ahead(ev.trigger, S6_DISTANCE)
-    p, fwd, right = runner.frame(k)
+    slot = runner.spawn_on_route(k, Kind.VAN, 0.0)
+    veh = runner.world.traffic.vehicles
     lane = int(runner.route.lanes[k])
-    w_lane = runner.world.town.lanes.width[lane]
-    width = 1.0
-    c = p + right * (0.5 * w_lane - S6_INTRUSION + 0.5 * width)
-    runner.world.props.append(Prop(c, 3.0, width, 1.0, math.atan2(fwd[1], fwd[0]), CollisionClass.LAYOUT,
-                                   "barrier", Tag.STATIC, (230, 120, 20)))
-    key = (int(CollisionClass.LAYOUT), PROP_ID_BASE + len(runner.world.props) - 1)
-    return _Static(runner.ahead(k, -1.5), key, time, time + GIVE_UP)
+    # its centre this far right of the lane's centre (positive lateral offset: to the right)
+    veh.lat_bias[slot] = 0.5 * float(runner.world.town.lanes.width[lane]) - S6_INTRUSION + 0.5 * float(veh.width[slot])
+    veh.lat[slot] = 0.0
+    duration = float(ev.params.get("duration", S6_DURATION))
+    veh.frozen_until[slot] = time + duration
+    veh.hold_lane[slot] = True
+    k_rear = max(k - int(round(0.5 * float(veh.length[slot]))), 0)
+    uid = int(veh.uid[slot])
+    return _PartlyParked(k_rear, (int(CollisionClass.VEHICLE), uid), time, time + duration, slot, uid)
 
 
 # ====================================================================== S7, S8, S9, DoubleGreen

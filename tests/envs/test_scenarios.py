@@ -19,7 +19,14 @@ from letfuser_bench.envs.actors.vehicles import OFF_LANES_S
 from letfuser_bench.envs.scenarios import adversarial as adv
 from letfuser_bench.envs.scenarios.adversarial import EVENT_HANDLERS, ScenarioRunner
 from letfuser_bench.envs.scenarios.base import EVENT_TYPES, ScenarioEvent
-from letfuser_bench.envs.scenarios.counterfactual import BRAKE_DECEL, CONFLICT_HORIZON, RouteKinematicEgo, rollout
+from letfuser_bench.envs.scenarios.counterfactual import (
+    BRAKE_DECEL,
+    CONFLICT_HORIZON,
+    RouteKinematicEgo,
+    rollout,
+    rollout_from_trigger,
+    snapshot,
+)
 from letfuser_bench.envs.simulation import DT, World
 from letfuser_bench.envs.world.signals import LightState
 from letfuser_bench.envs.world.town import make_town
@@ -93,6 +100,13 @@ def _vehicle(d: Drive, act) -> int:
     veh = d.world.traffic.vehicles
     uid = next(i for c, i in act.actors if c == int(CollisionClass.VEHICLE))
     return int(np.flatnonzero(veh.alive & (veh.uid == uid))[0])
+
+
+def _route_offset(d: Drive, xy: np.ndarray) -> float:
+    """Offset of ``xy`` [m] to the right of the route's centre line at its nearest route point [m]."""
+    k = int(np.argmin(np.linalg.norm(d.route.points - xy, axis=1)))
+    p, _fwd, right = d.runner.frame(k)
+    return float((xy - p) @ right)
 
 
 def test_event_table_covers_every_type_and_rejects_unknown(short_set):
@@ -169,10 +183,47 @@ def test_junction_traffic_meets_the_ego(short_set, etype):
     assert not d.hits(act.actors, 5.0)
 
 
-@pytest.mark.parametrize("etype", ["S5"])
+@pytest.mark.parametrize("etype", ["S5", "S6"])
 def test_static_obstacle_blocks_the_lane(short_set, etype):
     d = Drive(short_set[ROUTE_OF[etype]], etype)
-    _conflict(d)
+    act = _conflict(d)
+    veh = d.world.traffic.vehicles
+    i = _vehicle(d, act)
+    w_lane = float(d.world.town.lanes.width[int(veh.lane[i])])
+    centre = np.array([veh.x[i], veh.y[i]])
+    lateral = _route_offset(d, centre)
+    reach = 0.5 * w_lane - (lateral - 0.5 * float(veh.width[i]))  # how far it reaches into the lane
+    ego_half = 0.5 * d.world.ego_params.width
+    if etype == "S5":
+        assert abs(lateral) < 0.1
+    else:  # partly: an ego on the centre touches it, one hugging the lane's left edge would not
+        assert reach == pytest.approx(adv.S6_INTRUSION, abs=0.05)
+        assert 0.5 * w_lane - ego_half < reach < w_lane - 2.0 * ego_half
+    d.brake()
+    assert not d.hits(act.actors, 3.0)
+    assert veh.v[i] == 0.0 and np.array_equal([veh.x[i], veh.y[i]], centre), "it stands still"
+    duration = adv.S5_DURATION if etype == "S5" else adv.S6_DURATION
+    fired = d.runner.fired[0][0]
+    while d.world.time < fired + duration + 4.0:
+        d.step()
+    assert veh.alive[i] and veh.v[i] > 0.5, "after its time it drives on"
+    if etype == "S6":  # back on the lane's centre
+        assert abs(_route_offset(d, np.array([veh.x[i], veh.y[i]]))) < 0.3
+
+
+@pytest.mark.parametrize("etype", ["S3", "S7"])
+def test_conflict_from_the_trigger(short_set, etype):
+    """An event the drive never activated is judged from its firing: an ego keeping its speed
+    and route from the trigger meets the activation and collides; a standing one is replayed
+    at the expert's cruise speed."""
+    d = Drive(short_set[ROUTE_OF[etype]], etype)
+    while not d.runner.fired:
+        d.step()
+    assert d.runner.fired_events == [d.event]
+    assert rollout_from_trigger(snapshot(d.runner), d.event.trigger).collided
+    d.world.ego.v = 0.0
+    assert rollout_from_trigger(snapshot(d.runner), d.event.trigger).collided
+    assert not d.runner.activations, "the replay leaves the drive untouched"
 
 
 def test_same_seed_same_counterfactual(short_set):
