@@ -35,6 +35,14 @@ them; at 0.2 that is about 45 % of a noisy route's frames). Such routes go to fo
 suffixed ``_noise<percent>``, and a non-zero ``--seed`` adds ``_s<seed>``, so
 they sit beside the clean recordings.
 
+The split (:mod:`letfuser_bench.training.split`): each route folder's ``done`` file names its
+``split`` (``train``, ``val`` or ``eval``) and ``route_set``. ``town05_val.xml`` (``--towns town05``)
+records validation data; the training sets training data. Evaluation route sets
+(``town05_short``, ``town05_long``, ``smoke``, or any file holding one of their routes) are
+refused (exit 2) unless ``--for-evaluation-analysis`` is given: their folders are then marked
+``eval`` and the trainer never reads them. In town05, recordings other than evaluation analysis
+run with the seed ``31 + --seed`` (``VALIDATION_SEED``), never the evaluation's seed 0.
+
 The expert drives through THE drive loop (:func:`letfuser_bench.evaluator.run_route`);
 the recorder is a callback of it (:mod:`letfuser_bench.training.collection`). This module
 only parses the command line.
@@ -76,7 +84,7 @@ def _route_files(towns: str, routes: str | None) -> list[Path]:
     for t in names:
         if t not in TOWN_NAMES:
             raise ValueError(f"--towns: unknown town {t!r}; valid: train or a comma list of {', '.join(TOWN_NAMES)}")
-        files.append(resolve_route_file("short" if t == "town05" else f"train_{t}"))
+        files.append(resolve_route_file("town05_val" if t == "town05" else f"train_{t}"))
     return files
 
 
@@ -96,7 +104,8 @@ def parse_args(argv: list[str] | None) -> CollectOptions:
     ap.add_argument("--out", required=True, help="dataset folder")
     ap.add_argument("--routes", default=None, help="comma list of route sets or files (overrides --towns)")
     ap.add_argument("--workers", default="1")
-    ap.add_argument("--seed", default="0")
+    ap.add_argument("--seed", default="0", help="run seed; town05 recordings other than evaluation analysis use "
+                    "31 + SEED (never the evaluation's seed 0; letfuser_bench.training.split)")
     ap.add_argument("--max-routes", default="0", help="at most this many routes per set and scenario (0 = all)")
     ap.add_argument("--noise", default="0", help="share of the drive under seeded steering bursts, 0 <= x < 1 "
                     "(recovery data; e.g. 0.2); 0 = the clean expert")
@@ -105,6 +114,9 @@ def parse_args(argv: list[str] | None) -> CollectOptions:
                          "--out must be a folder every node sees)")
     ap.add_argument("--address", default=None, metavar="auto|HOST:PORT",
                     help="--backend ray: the cluster; default: a local Ray instance sized to this machine's cores")
+    ap.add_argument("--for-evaluation-analysis", action="store_true",
+                    help="allow evaluation route sets (town05_short, town05_long, smoke): their folders are marked "
+                         "eval and never train or validate")
     args = ap.parse_args(argv)
     scenarios = tuple(s for s in args.scenario.split(",") if s)
     for s in scenarios:
@@ -122,8 +134,24 @@ def parse_args(argv: list[str] | None) -> CollectOptions:
         raise ValueError(f"--noise must be a share in [0, 1) in whole percent, e.g. 0.2; got {args.noise}")
     address = _backend_address(args.backend, args.address)
     files = tuple(str(f) for f in _route_files(args.towns, args.routes))
+    _check_splits(files, args.for_evaluation_analysis)
     return CollectOptions(route_files=files, scenarios=scenarios, out=args.out, workers=workers, seed=seed,
                           max_routes=max_routes, noise=noise, backend=args.backend, address=address)
+
+
+def _check_splits(files: tuple[str, ...], for_evaluation_analysis: bool) -> None:
+    """A ValueError naming the first evaluation route file among ``files`` unless the recording is for
+    evaluation analysis (:func:`letfuser_bench.training.split.route_file_split`)."""
+    from letfuser_bench.training.split import route_file_split
+
+    if for_evaluation_analysis:
+        return
+    for f in files:
+        split, why = route_file_split(f)
+        if split == "eval":
+            raise ValueError(f"--routes {Path(f).name}: {why}, whose routes must never reach training or validation "
+                             f"data; record town05_val or training sets, or give --for-evaluation-analysis "
+                             f"(its folders are marked eval and never train or validate)")
 
 
 def _backend_address(backend: str, address: str | None) -> str | None:
@@ -169,15 +197,20 @@ def _results(options: CollectOptions, todo: list[CollectJob]) -> Iterator[tuple[
 
 
 def jobs(options: CollectOptions) -> list[CollectJob]:
-    """One job per route of each route file and scenario (at most ``max_routes`` of each)."""
+    """One job per route of each route file and scenario (at most ``max_routes`` of each), marked with
+    the file's split and run with the split's seed (:mod:`letfuser_bench.training.split`)."""
     from letfuser_bench.routes import parse_route_file
+    from letfuser_bench.training.split import recording_seed, route_file_split
 
     out = []
     for f in options.route_files:
-        n = len(parse_route_file(f))
+        defs = parse_route_file(f)
+        n = len(defs)
+        split = route_file_split(f)[0]
+        seed = recording_seed(options.seed, defs[0].town, split)
         for scen in options.scenarios:
             for i in range(n if options.max_routes == 0 else min(n, options.max_routes)):
-                out.append(CollectJob(f, i, scen, options.out, options.seed, options.noise))
+                out.append(CollectJob(f, i, scen, options.out, seed, options.noise, split))
     return out
 
 

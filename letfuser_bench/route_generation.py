@@ -5,7 +5,9 @@
 * ``town05_short.xml``: 32 routes of 100–500 m through about 3 junctions, mixing turns and crossings;
 * ``town05_long.xml``: 10 routes of 1000–2000 m through about 10 junctions, several on the ring highway;
 * ``smoke.xml``: 3 routes of at most 150 m for CI;
-* ``train_<town>.xml``: routes on the training towns for data collection.
+* ``train_<town>.xml``: routes on the training towns for data collection;
+* ``town05_val.xml``: 12 validation routes of short-route length in town05, each starting and ending
+  at least :data:`APART_M` from every start and end of the evaluation sets (short, long, smoke).
 
 Each route carries 1WA scenario triggers (2.0 layout); 1WN ignores them.
 """
@@ -25,6 +27,7 @@ from letfuser_bench.envs.world.network import SIGNAL
 from letfuser_bench.envs.world.town import TRAIN_TOWNS, Town, make_town
 from letfuser_bench.routes import RouteDefinition, plan, write_route_file
 from letfuser_bench.scoring.statistics import STATUS_COMPLETED
+from letfuser_bench.training.split import EVALUATION_FILES, SAME_ROUTE_M
 
 __all__ = ["RouteSetSpec", "SETS", "generate_set", "expert_status", "file_digest", "main", "VERIFIED_FILE"]
 
@@ -44,14 +47,26 @@ class RouteSetSpec:
     highway_share: float  #: fraction of routes that must use the ring highway
     events_per_route: tuple[int, int]
     seed: int
+    #: route files (in the output folder, else the shipped ones) whose routes' starts and ends this
+    #: set keeps :data:`APART_M` from (the validation set: the evaluation sets)
+    apart_from: tuple[str, ...] = ()
 
+
+APART_M = 2.0 * SAME_ROUTE_M
+"""A route of a set with ``apart_from`` starts at least this far [m] from every start and ends at least
+this far from every end of those files' routes (twice :data:`letfuser_bench.training.split.SAME_ROUTE_M`,
+the distance at which two routes count as the same one)."""
 
 SETS: list[RouteSetSpec] = [
     RouteSetSpec("town05_short.xml", "town05", 32, (100.0, 500.0), (2, 4), 0.0, (2, 3), 1005),
     RouteSetSpec("town05_long.xml", "town05", 10, (1000.0, 2000.0), (8, 13), 0.5, (6, 9), 2005),
     RouteSetSpec("smoke.xml", "town05", 3, (70.0, 150.0), (1, 1), 0.0, (1, 1), 3005),
 ] + [RouteSetSpec(f"train_{t}.xml", t, 40, (200.0, 700.0), (1, 6), 0.2, (2, 4), 4000 + i)
-     for i, t in enumerate(TRAIN_TOWNS)]
+     for i, t in enumerate(TRAIN_TOWNS)] + [
+    # validation: short-route lengths and triggers in the evaluation town, apart from every evaluation route
+    RouteSetSpec("town05_val.xml", "town05", 12, (100.0, 500.0), (2, 4), 0.0, (2, 3), 5005,
+                 apart_from=EVALUATION_FILES),
+]
 
 
 def _walk(town: Town, rng: np.random.Generator, spec: RouteSetSpec,
@@ -138,13 +153,27 @@ def _events(town: Town, dense, rng: np.random.Generator, n_events: int) -> list[
     return [(f"{t}_{n}", t, dense.points[k]) for n, (t, k) in enumerate(out)]
 
 
-def _draw(town: Town, rng: np.random.Generator, spec: RouteSetSpec, want_highway: bool) -> tuple:
-    """The next candidate route of the seeded stream: (town, keypoints, first yaw, triggers)."""
+def _far_enough(kp: np.ndarray, avoid: np.ndarray | None) -> bool:
+    """The route of keypoints ``kp`` starts at least :data:`APART_M` from every start of ``avoid``
+    ((N, 2, 2) start and end points [m]) and ends at least that far from every end."""
+    if avoid is None or len(avoid) == 0:
+        return True
+    start = np.linalg.norm(avoid[:, 0] - kp[0][:2], axis=1).min()
+    end = np.linalg.norm(avoid[:, 1] - kp[-1][:2], axis=1).min()
+    return bool(start >= APART_M and end >= APART_M)
+
+
+def _draw(town: Town, rng: np.random.Generator, spec: RouteSetSpec, want_highway: bool,
+          avoid: np.ndarray | None = None) -> tuple:
+    """The next candidate route of the seeded stream: (town, keypoints, first yaw, triggers); with
+    ``avoid``, only a route :func:`_far_enough` from those routes."""
     for _ in range(200000):
         pieces = _walk(town, rng, spec, want_highway)
         if pieces is None:
             continue
         kp = _keypoints(town, pieces)
+        if not _far_enough(kp, avoid):
+            continue
         first_yaw = float(town.lanes.heading(np.array([pieces[0][0]]), np.array([pieces[0][1]]))[0])
         try:
             planned = plan(RouteDefinition("candidate", spec.town, kp, first_yaw, ()))
@@ -190,8 +219,12 @@ def _statuses(routes: list[tuple], slots: list[int], workers: int) -> dict[int, 
     return {slot: (status, rc) for slot, status, rc in out}
 
 
-def generate_set(spec: RouteSetSpec, verify_workers: int = 0) -> tuple[list[tuple], dict[int, tuple[str, float]]]:
+def generate_set(spec: RouteSetSpec, verify_workers: int = 0,
+                 routes_dir: Path | None = None) -> tuple[list[tuple], dict[int, tuple[str, float]]]:
     """Routes of one set, deterministic in ``spec.seed``: [(id, town, keypoints, yaw, triggers)].
+
+    A set with ``apart_from`` keeps clear of those files' routes (:func:`_far_enough`), read from
+    ``routes_dir`` where it holds them, else from the shipped folder.
 
     With ``verify_workers`` > 0 the expert drives every route in 1WN (in that many processes)
     and a route it does not complete is replaced, in its slot, by the next candidate of the
@@ -202,7 +235,8 @@ def generate_set(spec: RouteSetSpec, verify_workers: int = 0) -> tuple[list[tupl
     rng = np.random.default_rng(spec.seed)
     has_highway = any(st.plan.kind == "highway" for st in town.graph.streets)
     n_highway = int(round(spec.highway_share * spec.count)) if has_highway else 0
-    routes = [(str(k),) + _draw(town, rng, spec, k < n_highway) for k in range(spec.count)]
+    avoid = _endpoints_of(spec.apart_from, routes_dir)
+    routes = [(str(k),) + _draw(town, rng, spec, k < n_highway, avoid) for k in range(spec.count)]
     if verify_workers <= 0:
         return routes, {}
     results = _statuses(routes, list(range(spec.count)), verify_workers)
@@ -212,9 +246,26 @@ def generate_set(spec: RouteSetSpec, verify_workers: int = 0) -> tuple[list[tupl
             return routes, dict(sorted(results.items()))
         for k in failed:
             print(f"{spec.file}: route {k} {results[k][0]} (RC {results[k][1]:.1f}); drawing another", file=sys.stderr)
-            routes[k] = (str(k),) + _draw(town, rng, spec, k < n_highway)
+            routes[k] = (str(k),) + _draw(town, rng, spec, k < n_highway, avoid)
         results.update(_statuses(routes, failed, verify_workers))
     raise RuntimeError(f"{spec.file}: the expert keeps failing routes {failed}; check the town or the expert")
+
+
+def _endpoints_of(files: tuple[str, ...], routes_dir: Path | None) -> np.ndarray | None:
+    """(start, end) keypoints (N, 2, 2) [m] of every route of ``files`` (None for no file)."""
+    from letfuser_bench.route_sets import ROUTES_DIR
+    from letfuser_bench.training.split import endpoints
+
+    if not files:
+        return None
+    parts = []
+    for f in files:
+        path = routes_dir / f if routes_dir is not None and (routes_dir / f).is_file() else ROUTES_DIR / f
+        if not path.is_file():
+            raise RuntimeError(f"{f}: needed to keep clear of its routes, but found neither in {routes_dir} nor "
+                               f"{ROUTES_DIR}; generate it first")
+        parts.append(endpoints(path)[1])
+    return np.concatenate(parts)
 
 
 def file_digest(path: Path) -> str:
@@ -339,7 +390,7 @@ def main(argv: list[str] | None = None) -> int:
             routes = _routes_of_file(out / spec.file)
             results = _statuses(routes, list(range(len(routes))), workers)
         else:
-            routes, results = generate_set(spec, verify_workers=workers)
+            routes, results = generate_set(spec, verify_workers=workers, routes_dir=out)
             write_route_file(out / spec.file, routes)
         if results:
             write_verification(out, spec.file, results)

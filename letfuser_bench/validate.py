@@ -3,14 +3,15 @@
     python -m letfuser_bench.validate WEIGHTS.safetensors --data DIR [--val-frames 600]
         [--batch-size 20] [--threads N] [--device cpu|cuda|cuda:N]
 
-Scores a network on the validation split that ``train`` uses (the town05 recordings of
-``DIR``; ``--val-frames N`` takes N evenly spaced frames, as ``train --val-frames`` does; the
-losses are means of per-batch means, so give the run's ``--batch-size`` to match its log) and
-prints the validation losses and metrics as JSON: the paper's Table 3 (Acc_TL, MAE_SP,
-BCE_SEG, MAE_WP, MAE_ST, MAE_TH, MAE_BR) and the segmentation's IoU (``mIoU_SEG``,
+Scores a network on the validation split that ``train`` uses
+(:func:`letfuser_bench.training.split.split_folders`: the recordings of validation route sets in
+``DIR``, never those of evaluation routes; ``--val-frames N`` takes N evenly spaced frames, as
+``train --val-frames`` does; the losses are means of per-batch means, so give the run's
+``--batch-size`` to match its log) and prints the validation losses and metrics as JSON: the
+paper's Table 3 (Acc_TL, MAE_SP, BCE_SEG, MAE_WP, MAE_ST, MAE_TH, MAE_BR) and the segmentation's IoU (``mIoU_SEG``,
 ``IoU_road``, ``IoU_vehicle``, ``IoU_pedestrian``, ``IoU_traffic_light``; null for a class
-without labelled pixels). With the shipped file and ``--val-frames 600`` it reproduces the
-model card's epoch-24 row. The work is :func:`letfuser_bench.training.trainer.evaluate`.
+without labelled pixels). The model card's rows were scored on town05 recordings of evaluation
+routes, which this split no longer reads. The work is :func:`letfuser_bench.training.trainer.evaluate`.
 """
 from __future__ import annotations
 
@@ -36,14 +37,15 @@ def validate(weights: str, data: str, val_frames: int = 0, quiet: bool = True, b
 
     from letfuser_bench.agents.letfuser import build_model, load_weights
     from letfuser_bench.agents.letfuser.weights import read_weights_config, sidecar_path
-    from letfuser_bench.training.dataset import LeTFuserDataset, evenly_spaced, route_folders
+    from letfuser_bench.training.dataset import LeTFuserDataset, evenly_spaced
     from letfuser_bench.training.metrics import json_numbers
+    from letfuser_bench.training.split import split_folders
     from letfuser_bench.training.trainer import evaluate, resolve_device
 
-    folders = route_folders(data, towns={"town05"})
+    folders = split_folders(data).val  # the trainer's validation split
     if not folders:
-        raise ValueError(f"--data {data}: no finished town05 routes to validate on; record some with "
-                         f"python -m letfuser_bench.collect --towns town05 --out {data}")
+        raise ValueError(f"--data {data}: no finished validation or training routes to validate on; record some "
+                         f"with python -m letfuser_bench.collect --routes town05_val --out {data}")
     extra = _training_record(sidecar_path(weights))
     retired = [k for k in _RETIRED_TRIALS if extra.get(k)]
     if retired:

@@ -25,12 +25,13 @@ from letfuser_bench.callbacks import DriveCallback, RouteEnd, RouteStart, Tick
 from letfuser_bench.training.noise import SteeringNoise
 
 __all__ = ["CollectJob", "FrameRecorder", "LABEL_FRAMES", "SAVE_EVERY", "DENSITIES", "collect_route",
-           "lateral_offset", "route_directions", "route_folder"]
+           "lateral_offset", "route_directions", "route_folder", "split_marker", "SCENARIO_STREAM"]
 
 SAVE_EVERY = 10  #: ticks between saved frames (20 Hz → 2 Hz)
 LABEL_FRAMES = 3  #: saved frames of look-ahead in the waypoint labels
 DENSITIES = ("light", "normal", "busy")  #: background-traffic presets, one drawn per route from its seed
-_SCENARIO_STREAM = {"1WN": 0, "1WA": 1}  #: the scenario's term in the route seed
+SCENARIO_STREAM = {"1WN": 0, "1WA": 1}  #: the scenario's term in the route seed
+_SCENARIO_STREAM = SCENARIO_STREAM
 
 
 @dataclass(frozen=True)
@@ -43,6 +44,8 @@ class CollectJob:
         out: dataset folder.
         seed: run seed (0: the clean recordings; another value records other traffic).
         noise: share of ticks under a steering burst, 0 ≤ noise < 1 (0: the clean expert).
+        split: 'train', 'val' or 'eval' (:mod:`letfuser_bench.training.split`), written with the route
+            set's name into the ``done`` file; '' writes neither (the trainer then goes by the town).
     """
 
     route_file: str
@@ -51,6 +54,12 @@ class CollectJob:
     out: str
     seed: int
     noise: float = 0.0
+    split: str = ""
+
+
+def split_marker(job: CollectJob) -> dict[str, str]:
+    """The ``done`` file's ``split`` and ``route_set`` (the route file's name) of a job with a split; {} without."""
+    return {"split": job.split, "route_set": Path(job.route_file).name} if job.split else {}
 
 
 def route_folder(job: CollectJob, town: str, route_id: str) -> Path:
@@ -115,6 +124,12 @@ class FrameRecorder(DriveCallback):
         self._start: RouteStart | None = None
 
     def on_route_start(self, start: RouteStart) -> None:
+        self._read_route(start)
+        for sub in ("rgb", "depth", "semantics", "measurements"):
+            (self.folder / sub).mkdir(parents=True, exist_ok=True)
+
+    def _read_route(self, start: RouteStart) -> None:
+        """Keep the route's points, directions and global plan (what the measurements refer to)."""
         from letfuser_bench.envs.world.routing import downsample_indices
 
         self._start = start
@@ -122,8 +137,6 @@ class FrameRecorder(DriveCallback):
         self._route_fwd = route_directions(self._route_xy)
         self._plan_pts = [(w.location.x, w.location.y, int(opt)) for w, opt in start.world_plan]
         self._plan_idx = downsample_indices(start.env.route)
-        for sub in ("rgb", "depth", "semantics", "measurements"):
-            (self.folder / sub).mkdir(parents=True, exist_ok=True)
 
     def on_control(self, tick: Tick) -> None:
         if tick.index % SAVE_EVERY == 0:
@@ -185,7 +198,8 @@ class FrameRecorder(DriveCallback):
         (self.folder / "done").write_text(json.dumps({
             "frames": len(self.records), "status": self.status, "route": self.route_id, "town": self.town,
             "scenario": self.job.scenario, "seed": self.job.seed, "noise": self.job.noise,
-            "perturbed_frames": sum(r["perturbed"] for r in self.records)}))
+            "perturbed_frames": sum(r["perturbed"] for r in self.records),
+            **split_marker(self.job)}))
 
 
 def collect_route(job: CollectJob) -> tuple[str, int, str]:

@@ -1,7 +1,10 @@
 """The training loop: setup → epochs (train, validate, keep the best, checkpoint) → the last log entry.
 
-Training uses every town but the evaluation town (town05); validation uses the town05
-recordings (if there are none, the last 10 % of the training routes). AdamW,
+The split is :func:`letfuser_bench.training.split.split_folders`: training uses the folders of
+training route sets, validation the folders of validation route sets (``town05_val.xml``; if
+there are none, the last 10 % of the training routes), and folders of evaluation routes
+(``town05_short``, ``town05_long``, ``smoke``, and unmarked town05 folders of older data sets)
+are never read. AdamW,
 ReduceLROnPlateau on the validation loss, early stop after ``early_stop`` epochs without
 improvement (:class:`~letfuser_bench.training.options.TrainOptions` holds every constant);
 the best model by validation loss is kept as ``<out>/best.safetensors`` (with its JSON),
@@ -179,18 +182,20 @@ def _datasets(options: TrainOptions, rng: np.random.Generator) -> tuple[Any, Any
     """(training set, validation set), cut by ``max_frames`` (drawn by ``rng``) and ``val_frames``."""
     from torch.utils.data import Subset
 
-    from letfuser_bench.training.dataset import LeTFuserDataset, evenly_spaced, route_folders
+    from letfuser_bench.training.dataset import LeTFuserDataset, evenly_spaced
+    from letfuser_bench.training.split import split_folders
 
-    train_folders = route_folders(options.data, exclude={"town05"})
-    val_folders = route_folders(options.data, towns={"town05"})
-    if not train_folders:
-        raise ValueError(f"--data {options.data}: no finished training routes (towns other than town05) found; "
-                         f"record some with python -m letfuser_bench.collect --towns train --out {options.data}")
-    if not val_folders:
-        k = max(1, len(train_folders) // 10)
-        val_folders, train_folders = train_folders[-k:], train_folders[:-k] or train_folders
-    train_set: Any = LeTFuserDataset(train_folders)
-    val_set = evenly_spaced(LeTFuserDataset(val_folders), options.val_frames)
+    split = split_folders(options.data)
+    if not split.train:
+        raise ValueError(f"--data {options.data}: no finished training routes found (evaluation routes never "
+                         f"train); record some with python -m letfuser_bench.collect --towns train "
+                         f"--out {options.data}")
+    if split.val_source != "validation routes" and not options.quiet:
+        print(f"note: --data {options.data} holds no validation routes: validating on {len(split.val)} held-out "
+              f"training route(s); record validation data with python -m letfuser_bench.collect --routes "
+              f"town05_val --out {options.data}", file=sys.stderr)
+    train_set: Any = LeTFuserDataset(split.train)
+    val_set = evenly_spaced(LeTFuserDataset(split.val), options.val_frames)
     if options.max_frames and len(train_set) > options.max_frames:
         train_set = Subset(train_set, sorted(rng.choice(len(train_set), options.max_frames, replace=False).tolist()))
     return train_set, val_set
