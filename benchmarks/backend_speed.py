@@ -12,13 +12,17 @@ process on this machine, one after the other, and prints side by side:
 * whether the two results files are identical (wall-clock fields aside,
   :func:`letfuser_bench.backends.compare.same_results`).
 
-    python benchmarks/backend_speed.py [--routes smoke] [--scenario 1WN] [--agent expert]
+    python benchmarks/backend_speed.py [--routes smoke] [--scenario 1WN] [--agent expert] [--keep DIR]
+
+``--keep DIR`` keeps the two results files (``DIR/workers2.json``, ``DIR/ray.json``): with the
+short set and the expert, the first is the results table's expert row for that scenario.
 """
 from __future__ import annotations
 
 import argparse
 import json
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -50,11 +54,16 @@ def main() -> int:
     ap.add_argument("--routes", default="smoke")
     ap.add_argument("--scenario", default="1WN")
     ap.add_argument("--agent", default="expert")
+    ap.add_argument("--keep", type=Path, default=None, help="copy the two results files into this folder")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         rows = [run_once("--workers 2", ["--workers", "2"], args, Path(tmp) / "local.json"),
                 run_once("--backend ray", ["--backend", "ray"], args, Path(tmp) / "ray.json")]
         diffs = same_results(*(json.loads((Path(tmp) / f).read_text()) for f in ("local.json", "ray.json")))
+        if args.keep is not None:
+            args.keep.mkdir(parents=True, exist_ok=True)
+            for name, kept in (("local.json", "workers2.json"), ("ray.json", "ray.json")):
+                shutil.copyfile(Path(tmp) / name, args.keep / kept)
     print(f"{args.routes} routes, {args.scenario}, --agent {args.agent}, {rows[0]['sim_s']:.1f} simulated s")
     print(f"{'backend':<16}{'command [s]':>13}{'routes [s]':>12}{'sim s / wall s':>16}{'sum of route walls [s]':>24}")
     for r in rows:
