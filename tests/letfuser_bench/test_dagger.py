@@ -49,6 +49,7 @@ def network_drive(tiny_route: Path, tmp_path_factory) -> tuple[Path, dict]:
     return out, drive_route(_job(tiny_route, out))
 
 
+@pytest.mark.e2e  # a network drive of about 45 s on 2 idle cores (module fixture)
 def test_the_label_is_what_the_expert_does_when_it_continues_from_that_state(network_drive, tiny_route: Path,
                                                                             tmp_path: Path) -> None:
     out, summary = network_drive
@@ -70,6 +71,7 @@ def test_the_label_is_what_the_expert_does_when_it_continues_from_that_state(net
         label[1]["y"] != _frame(out / "frames", FORK_TICK + SAVE_EVERY)[0]["y"]  # the network went elsewhere
 
 
+@pytest.mark.e2e  # a network drive of about 45 s on 2 idle cores (module fixture)
 def test_the_trainer_loads_dagger_frames_with_the_experts_waypoints(network_drive) -> None:
     import numpy as np
 
@@ -105,6 +107,7 @@ def test_same_seed_same_frames_bit_for_bit(tiny_route: Path, tmp_path: Path) -> 
     assert _tree(tmp_path / "c" / "frames") != _tree(tmp_path / "a" / "frames")
 
 
+@pytest.mark.e2e  # a network drive of about 45 s on 2 idle cores (module fixture)
 def test_a_killed_drive_is_driven_again_to_the_same_frames(network_drive, tiny_route: Path, tmp_path: Path,
                                                           monkeypatch: pytest.MonkeyPatch) -> None:
     """Killed after three frames and driven again, the route gives the frames of an uninterrupted
