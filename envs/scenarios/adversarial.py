@@ -36,6 +36,11 @@ What each event does (leaderboard-1.0 scenario numbers; scenario_runner branch
    (oncoming straight for S8, crossing from the left into the ego's exit for S9) is timed
    to meet the ego on the junction.
 
+Junction cars (S7, S8, S9, DoubleGreen) synchronise their arrival with the ego's every tick,
+as ``SyncArrival`` does, until :data:`SYNC_STOP_DISTANCE` from their junction entry, then
+hold their speed; they take only movements whose path really meets the ego's
+(:data:`PATH_CROSSING_GAP`).
+
 Every activation is recorded in :attr:`ScenarioRunner.activations` with the ego's state
 and the keys of the event's actors, so that the constant-speed counterfactual can be
 replayed from it (:mod:`letfuser_bench.envs.scenarios.counterfactual`).
@@ -60,7 +65,8 @@ from letfuser_bench.envs.world.town import Town
 
 __all__ = ["ScenarioRunner", "Activation", "random_events", "JUNCTION_EVENTS", "MID_BLOCK_EVENTS", "EVENT_HANDLERS",
            "S2_DISTANCE", "S2_BRAKE_HEADWAY", "S2_DECEL", "S2_HOLD", "WALKER_SPEED", "JAYWALKER_SPEED",
-           "CYCLIST_SPEED", "SYNC_MIN_SPEED", "JUNCTION_COMMIT_ETA"]
+           "CYCLIST_SPEED", "SYNC_MIN_SPEED", "JUNCTION_COMMIT_ETA", "SYNC_STOP_DISTANCE",
+           "PATH_CROSSING_GAP"]
 
 JUNCTION_EVENTS = ("S4", "S7", "S8", "S9", "DoubleGreen")
 MID_BLOCK_EVENTS = ("S2", "S3", "S5", "S6", "Jaywalker")
@@ -105,12 +111,24 @@ STATIC_ACTIVATION_ETA = 3.0  #: a static obstacle "activates" when the ego is th
 
 # ---- S7 / S8 / S9 / DoubleGreen: junction actors
 JUNCTION_SPAWN_ETA = 8.0  #: the actor is placed when the ego is this many seconds from the conflict point [s]
-JUNCTION_COMMIT_ETA = 5.0  #: it fixes its speed (activates) at this ego time of arrival [s]
+JUNCTION_COMMIT_ETA = 5.0  #: it activates (the event is live) at this ego time of arrival [s]
+#: it keeps synchronising its arrival with the ego's (scenario_runner ``SyncArrival``, every tick)
+#: until its front is this close to its junction entry, then drives on at the speed it has
+#: (scenario_runner leaderboard-1.0: S9 ``SignalizedJunctionRightTurn`` ends ``SyncArrival`` with
+#: ``InTriggerDistanceToLocation(other, get_crossing_point(other), 5)``, S7
+#: ``OppositeVehicleRunningRedLight`` with ``InTriggerDistanceToNextIntersection(other, 5)``) [m]
+SYNC_STOP_DISTANCE = 5.0
 JUNCTION_MIN_SPEED = 3.0  #: speed range of a synchronised junction actor [m/s]
 JUNCTION_MAX_SPEED = 14.0  #: [m/s]
 S7_SPEED = 8.0  #: the red-light runner's preferred speed [m/s]
 TURN_TRAFFIC_SPEED = 6.9  #: S8/S9 traffic (scenario_runner SignalizedJunction*Turn: 25 km/h) [m/s]
 JUNCTION_GREEN = 30.0  #: how long the scripted green (or double green) lasts from the firing [s]
+#: a movement of the junction is the actor's only if its centre line comes this close to the ego's
+#: route [m]: about half the ego's 2.1 m width, so the actor's centre passes over the ego's body.
+#: The junction's conflict table (built for yielding, with a lane-wide margin) also lists movements
+#: into the lane beside the ego's exit (3.5 m away on town05) and turns that pass it 2.5 m off,
+#: which no timing makes a collision.
+PATH_CROSSING_GAP = 1.0
 JUNCTION_RELEASE = 12.0  #: the actor becomes ordinary traffic this far past the conflict point [m]
 JUNCTION_TIMEOUT = 60.0  #: a committed junction actor is released at the latest this long after giving up time [s]
 
@@ -573,9 +591,12 @@ class _JunctionActor(_Script):
     """A car on a conflicting approach, synchronised to meet the ego at the paths' crossing.
 
     Placed when the ego is :data:`JUNCTION_SPAWN_ETA` from the conflict point (route index
-    ``k_conflict``), it adjusts its speed so its centre reaches the conflict point (arc
-    ``d_conflict`` along in-lane + connector) when the ego's centre does, and fixes that
-    speed (activates) at :data:`JUNCTION_COMMIT_ETA`.
+    ``k_conflict``), it sets its speed every tick so its centre reaches the conflict point (arc
+    ``d_conflict`` along in-lane + connector) when the ego's centre does, at the ego's speed
+    then (an ego that slows, stops or speeds up is followed, as ``SyncArrival`` follows it); it
+    activates at :data:`JUNCTION_COMMIT_ETA` and synchronises on until its front is
+    :data:`SYNC_STOP_DISTANCE` from its junction entry (or the ego has passed the conflict
+    point), then holds the speed it has through the junction.
     """
 
     in_lane: int
@@ -586,6 +607,7 @@ class _JunctionActor(_Script):
     fired_at: float
     slot: int = -1
     uid: int = -1
+    syncing: bool = True  # still synchronising its arrival on the ego's (SyncArrival running)
 
     def keys(self, runner: ScenarioRunner) -> frozenset[ActorKey]:
         return frozenset({(int(CollisionClass.VEHICLE), self.uid)})
@@ -606,6 +628,15 @@ class _JunctionActor(_Script):
         if lane == self.connector:
             return self.d_conflict - float(L.length[self.in_lane]) - s
         return -math.inf  # beyond the connector
+
+    def _to_entry(self, runner: ScenarioRunner) -> float:
+        """The distance from the actor's front bumper to its junction entry (the end of its
+        in-lane) [m]; 0 once it is on its connector or beyond."""
+        veh = runner.world.traffic.vehicles
+        if int(veh.lane[self.slot]) != self.in_lane:
+            return 0.0
+        L = runner.world.town.lanes
+        return max(float(L.length[self.in_lane]) - float(veh.s[self.slot]) - 0.5 * float(veh.length[self.slot]), 0.0)
 
     def run(self, runner: ScenarioRunner, time: float) -> bool:
         veh = runner.world.traffic.vehicles
@@ -631,16 +662,20 @@ class _JunctionActor(_Script):
         if not veh.alive[self.slot] or veh.uid[self.slot] != self.uid:
             return False
         rem = self._remaining(runner)
+        eta = self._eta(runner)
         if not self.activated:
-            eta = self._eta(runner)
             if 0.0 < eta <= JUNCTION_COMMIT_ETA and rem > 0:
                 self.activated = True
-            elif rem > 0 and math.isfinite(eta) and eta > 0:
-                veh.scripted_speed[self.slot] = float(np.clip(rem / eta, JUNCTION_MIN_SPEED, JUNCTION_MAX_SPEED))
             elif time - self.fired_at > GIVE_UP:
                 veh.scripted_speed[self.slot] = np.nan
                 veh.ignore_rules[self.slot] = False
                 return False
+        if self.syncing and (eta < 0.0 or self._to_entry(runner) <= SYNC_STOP_DISTANCE):
+            self.syncing = False  # from here it drives on at the speed it has
+            veh.scripted_speed[self.slot] = float(veh.v[self.slot])
+        if self.syncing and rem > 0:
+            # an ego standing still (eta inf) gets the slowest approach, as SyncArrival brakes for it
+            veh.scripted_speed[self.slot] = float(np.clip(rem / eta, JUNCTION_MIN_SPEED, JUNCTION_MAX_SPEED))
         if rem < -JUNCTION_RELEASE or time - self.fired_at > GIVE_UP + JUNCTION_TIMEOUT:
             veh.scripted_speed[self.slot] = np.nan  # ordinary traffic from here on
             veh.ignore_rules[self.slot] = False
@@ -691,8 +726,9 @@ def _movements(runner: ScenarioRunner, jid: int, ego_app: int, ego_connector: in
     return out
 
 
-def _conflict_point(runner: ScenarioRunner, j_k: int, in_lane: int, connector: int) -> tuple[int, float]:
-    """(ego route index, actor path distance from its in-lane's start [m]) where the two paths come closest."""
+def _conflict_point(runner: ScenarioRunner, j_k: int, in_lane: int, connector: int) -> tuple[int, float, float]:
+    """(ego route index, actor path distance from its in-lane's start [m], the paths' distance
+    there [m]) where the two paths come closest."""
     r = runner.route
     L = runner.world.town.lanes
     end = j_k
@@ -703,7 +739,7 @@ def _conflict_point(runner: ScenarioRunner, j_k: int, in_lane: int, connector: i
     d = np.linalg.norm(r.points[ks][:, None, :] - poly[None, :, :], axis=2)
     a, b = np.unravel_index(int(np.argmin(d)), d.shape)
     arc = float(np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(poly, axis=0), axis=1))])[b])
-    return int(ks[a]), float(L.length[in_lane]) + arc
+    return int(ks[a]), float(L.length[in_lane]) + arc, float(d[a, b])
 
 
 def _fire_junction(runner: ScenarioRunner, ev: ScenarioEvent, time: float, prefer: tuple[str, ...],
@@ -714,7 +750,9 @@ def _fire_junction(runner: ScenarioRunner, ev: ScenarioEvent, time: float, prefe
     jid, ego_app, j_k = ctx
     w = runner.world
     conn = int(runner.route.lanes[j_k])
-    moves = _movements(runner, jid, ego_app, conn)
+    listed = _movements(runner, jid, ego_app, conn)
+    points = {m[2]: _conflict_point(runner, j_k, m[1], m[2]) for m in listed}
+    moves = [m for m in listed if points[m[2]][2] <= PATH_CROSSING_GAP]  # paths that really meet the ego's
     if not moves:
         return None
     for rel in prefer:  # the most fitting movement available, else any conflicting one
@@ -731,7 +769,7 @@ def _fire_junction(runner: ScenarioRunner, ev: ScenarioEvent, time: float, prefe
             lights.double_green(jid, ego_app, others[int(runner.rng.integers(len(others)))], time, JUNCTION_GREEN)
     else:
         lights.double_green(jid, ego_app, app, time, JUNCTION_GREEN)
-    k_conflict, d_conflict = _conflict_point(runner, j_k, in_lane, c)
+    k_conflict, d_conflict, _gap = points[c]
     return _JunctionActor(in_lane, c, d_conflict, k_conflict, speed, time)
 
 

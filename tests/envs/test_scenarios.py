@@ -13,7 +13,7 @@ import pytest
 
 from letfuser_bench.envs.actors.collision import CollisionClass
 from letfuser_bench.envs.actors.ego import EgoState
-from letfuser_bench.envs.actors.kinds import Kind
+from letfuser_bench.envs.actors.kinds import KIND_SPECS, Kind
 from letfuser_bench.envs.actors.traffic import TrafficDensity
 from letfuser_bench.envs.actors.vehicles import OFF_LANES_S
 from letfuser_bench.envs.scenarios import adversarial as adv
@@ -259,3 +259,78 @@ def test_fleet_scripted_speed_hold_lane_and_free_pose():
             break
     else:
         pytest.fail("no off-lane point near the test lane")
+
+
+@pytest.mark.parametrize(("etype", "before", "after"), [("S8", 6.0, 4.0), ("S9", 4.0, 6.0)])
+def test_junction_traffic_keeps_synchronising_after_activation(short_set, etype, before, after):
+    """An ego that changes its speed after the activation (slows from 6 to 4 m/s or speeds up
+    from 4 to 6) and then keeps it is still met: the car goes on synchronising its arrival, as
+    scenario_runner's ``SyncArrival`` does, until it is :data:`SYNC_STOP_DISTANCE` from its
+    junction entry. A car that fixed its speed at the activation would pass the conflict point
+    seconds before or after the ego."""
+    d = Drive(short_set[ROUTE_OF[etype]], etype, speed=before)
+    act = d.until_activation()
+    d.world.ego.v = after
+    script = d.runner.active[0].script
+    eta = d.runner.ego_centre_distance(script.k_conflict) / after
+    assert d.hits(act.actors, eta + 2.0), "the synchronised car meets the ego at its new speed"
+
+
+def test_junction_traffic_holds_its_speed_once_near_its_entry(short_set):
+    """Within :data:`SYNC_STOP_DISTANCE` of its junction entry the car stops synchronising and
+    drives on at the speed it has, whatever the ego does from then on."""
+    d = Drive(short_set[ROUTE_OF["S9"]], "S9", speed=6.0)
+    d.until_activation()
+    script = d.runner.active[0].script
+    veh = d.world.traffic.vehicles
+    for _ in range(int(MAX_WAIT / DT)):
+        if not script.syncing:
+            break
+        d.step()
+    assert not script.syncing and script._to_entry(d.runner) <= adv.SYNC_STOP_DISTANCE
+    held = float(veh.scripted_speed[script.slot])
+    assert held == pytest.approx(float(veh.v[script.slot]))
+    d.brake()
+    for _ in range(int(1.0 / DT)):
+        d.step()
+        assert veh.scripted_speed[script.slot] == held
+
+
+class _Pick:
+    """A stand-in for the runner's generator that makes every draw pick index ``i`` (or the last)."""
+
+    def __init__(self, i: int) -> None:
+        self.i = i
+
+    def integers(self, n: int) -> int:
+        return min(self.i, n - 1)
+
+
+def _fired_junction_actor(defn, etype: str, pick: int) -> Drive:
+    d = Drive(defn, etype)
+    d.runner.rng = _Pick(pick)
+    while not d.runner.fired:
+        d.step()
+    assert d.runner.active, f"{etype} found no movement to conflict with"
+    return d
+
+
+@pytest.mark.parametrize("pick", range(9))
+def test_double_green_car_crosses_the_ego_path(short_set, pick):
+    """Route 13's DoubleGreen (the ego turns left): the junction's conflict table also lists the
+    straight movement into the lane beside the ego's exit and two turns that pass 2.5–3.5 m
+    off the ego's path; whichever movement the event draws, its car's path crosses the ego's
+    within :data:`PATH_CROSSING_GAP` (before, two of the seven crossing movements it drew from
+    could never collide)."""
+    d = _fired_junction_actor(short_set["13"], "DoubleGreen", pick)
+    script = d.runner.active[0].script
+    poly = d.world.town.lanes.polyline(script.connector)
+    gap = float(np.linalg.norm(d.route.points[:, None, :] - poly[None, :, :], axis=2).min())
+    assert gap <= adv.PATH_CROSSING_GAP < 0.5 * (d.world.ego_params.width + KIND_SPECS[Kind.CAR].width)
+
+
+def test_double_green_route_13_is_a_conflict(short_set):
+    """The draw that used to give the car beside the ego's exit lane (no collision possible) is a
+    conflict that braking avoids."""
+    d = _fired_junction_actor(short_set["13"], "DoubleGreen", 1)
+    _conflict(d)
