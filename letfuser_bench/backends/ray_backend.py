@@ -9,10 +9,13 @@
   a Ray worker runs): an agent that overruns the agent timeout is killed, an agent that
   kills its process is recorded, exactly as locally. The child dies with the Ray worker
   (``PR_SET_PDEATHSIG``), so a cancelled or lost task leaves no process behind.
-* **Progress.** Tasks send ``(index, rc, sim_s)`` messages, at most :data:`FORWARD_EVERY_S`
-  apart, to a :class:`ProgressSink` actor (no CPU) that the driver drains while it waits.
-  A task never waits on them: a task blocked in ``ray.get`` lends its CPU to another task,
-  and a third route would then share the two cores of two.
+* **Progress.** A task is a streaming generator: it yields ``("progress", index, rc, sim_s)``
+  at most :data:`FORWARD_EVERY_S` apart while its route runs, then ``("done", outcome)``. The
+  items go straight from the task's worker to the driver, which owns the task and waits on
+  every task's stream at once (``ray.wait``); there is no actor, so a run costs no Ray worker
+  process beyond the ones that run routes, and the driver sleeps until an item arrives.
+  A task never waits on the driver (no backpressure): a task blocked in Ray lends its CPU to
+  another task, and a third route would then share the two cores of two.
 * **Worker faults.** A task whose worker or node is lost (any ``RayError`` but a
   ``RayTaskError``: ``WorkerCrashedError``, ``NodeDiedError``, ``OutOfMemoryError``, ...)
   is submitted again, at most :data:`MAX_RETRIES` times; then the route is recorded as the
@@ -33,6 +36,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from letfuser_bench.backends.options import AgentRef, BackendError, BackendOptions
+from letfuser_bench.backends.ray_head import LocalHead
 from letfuser_bench.backends.supervisor import ProgressFn, Supervisor, WorkerFailure, fault_outcome
 from letfuser_bench.evaluator import RouteJob, RouteOutcome
 from letfuser_bench.scoring.statistics import Failure
@@ -42,14 +46,12 @@ __all__ = ["import_ray", "connect", "ray_outcomes", "ray_map", "LostTask", "rout
 
 MAX_RETRIES = 2
 """Times a route whose Ray worker was lost is run again before it is recorded as crashed."""
-FORWARD_EVERY_S = 0.5
-"""Least wall time between two progress messages a task forwards to the driver [s]."""
-
-WORKER_NICENESS_ENV = "RAY_worker_niceness"
-"""Ray's setting of its workers' niceness (Ray's default: 15); a local instance gets 0, as the
-local backend's workers have, unless the environment sets it."""
+FORWARD_EVERY_S = 1.0
+"""Least wall time between two progress items a task sends the driver [s] (the bar redraws at
+most every ``progress.REFRESH_S``; a route of the short set yields about 10)."""
 
 _connected_here = False  # this process called ray.init (connect), so it calls ray.shutdown
+_local_head: LocalHead | None = None  # the local instance connect started, stopped by disconnect
 _task_supervisors: dict[str, Supervisor] = {}  # in a Ray worker: agent spec → its one-slot supervisor
 
 
@@ -65,29 +67,30 @@ def import_ray() -> Any:
 
 def connect(options: BackendOptions) -> None:
     """Join the Ray cluster ``options.address`` names (None: start a local instance with this
-    machine's cores), unless this process already is connected. BackendError if it cannot."""
-    global _connected_here
+    machine's cores, :class:`~letfuser_bench.backends.ray_head.LocalHead`), unless this process
+    already is connected. BackendError if it cannot."""
+    global _connected_here, _local_head
     ray = import_ray()
     if ray.is_initialized():
         return
-    kwargs: dict[str, Any] = {"include_dashboard": False, "logging_level": logging.WARNING,
-                              "configure_logging": True, "log_to_driver": True}
+    kwargs: dict[str, Any] = {"logging_level": logging.WARNING, "configure_logging": True, "log_to_driver": True}
     if options.address not in (None, "auto"):
         _check_reachable(options.address)
+    head = None
     try:
         if options.address is None:
-            # Ray runs its workers at niceness 15 by default: on a shared machine the routes would then
-            # yield to every other process, which the local backend's workers do not (docs/cluster.md)
-            os.environ.setdefault(WORKER_NICENESS_ENV, "0")
-            ray.init(address="local", num_cpus=os.cpu_count() or 1, **kwargs)  # a new instance, never a found one
+            head = LocalHead(os.cpu_count() or 1)
+            ray.init(address=head.start(), **kwargs)
         else:
             ray.init(address=options.address, **kwargs)
-    except Exception as exc:  # noqa: BLE001 - ConnectionError, ValueError, RuntimeError, ...
+    except Exception as exc:  # noqa: BLE001 - HeadStartError, ConnectionError, ValueError, RuntimeError, ...
+        if head is not None:
+            head.stop()
         where = "a local Ray instance" if options.address is None else f"the Ray cluster at {options.address}"
         first = " ".join(str(exc).split())[:200]
         raise BackendError(f"--backend ray: cannot reach {where} ({type(exc).__name__}: {first}); start its head "
                            "with ray start --head (docs/cluster.md) or leave --address out") from None
-    _connected_here = True
+    _connected_here, _local_head = True, head
 
 
 REACH_TIMEOUT_S = 5.0
@@ -107,61 +110,50 @@ def _check_reachable(address: str) -> None:
 
 
 def disconnect() -> None:
-    """``ray.shutdown()`` if :func:`connect` connected this process (a local instance it started
-    stops with it)."""
-    global _connected_here
+    """``ray.shutdown()`` if :func:`connect` connected this process, and stop the local instance
+    it started, if any."""
+    global _connected_here, _local_head
     if _connected_here:
         import ray
 
         ray.shutdown()
         _connected_here = False
+    if _local_head is not None:
+        _local_head.stop()
+        _local_head = None
 
 
-def route_task(job: RouteJob, spec: str, sink: Any) -> RouteOutcome:
-    """The body of one Ray task: run ``job`` under this Ray worker's supervisor, forwarding
-    progress to ``sink`` (a :class:`ProgressSink` actor); the outcome."""
-    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+def _supervisor(spec: str) -> Supervisor:
+    """This Ray worker's one-slot supervisor for agent ``spec`` (made on first use, then kept:
+    a Ray worker runs many tasks, and its idle route process serves the next one)."""
     supervisor = _task_supervisors.get(spec)
     if supervisor is None:
         from letfuser_bench.agent_loader import resolve_agent
 
         supervisor = _task_supervisors[spec] = Supervisor(AgentRef(resolve_agent(spec).cls, spec), 1)
-    last = [0.0]
+    return supervisor
 
-    def forward(index: int, rc: float, sim_s: float) -> None:
+
+def route_task(job: RouteJob, spec: str) -> Iterator[tuple[Any, ...]]:
+    """The body of one Ray task (a streaming generator): run ``job`` under this Ray worker's
+    supervisor; yield ``("progress", index, rc, sim_s)`` at most every :data:`FORWARD_EVERY_S`
+    while it runs, then ``("done", outcome)``. Each item goes straight to the driver that owns
+    the task (no actor in between)."""
+    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+    latest: list[tuple[int, float, float]] = []
+    last = time.monotonic()
+
+    def note(index: int, rc: float, sim_s: float) -> None:
+        latest[:] = [(index, rc, sim_s)]
+
+    for step in _supervisor(spec).steps([job], note):
+        if step is not None:
+            yield ("done", step[1])
+            return
         now = time.monotonic()
-        if now - last[0] >= FORWARD_EVERY_S:
-            last[0] = now
-            sink.report.remote(index, rc, sim_s)  # no ray.get: a blocked task would lend its CPU away
-
-    (_, outcome), = list(supervisor.run([job], forward))
-    return outcome
-
-
-class ProgressSink:
-    """The Ray actor (no CPU) that collects the tasks' progress messages for the driver."""
-
-    def __init__(self) -> None:
-        self.items: list[tuple[int, float, float]] = []
-
-    def report(self, index: int, rc: float, sim_s: float) -> None:
-        """A task's message: job ``index`` at ``rc`` [%] after ``sim_s`` simulated seconds."""
-        self.items.append((index, rc, sim_s))
-
-    def drain(self) -> list[tuple[int, float, float]]:
-        """Every message since the last drain, oldest first."""
-        out, self.items = self.items, []
-        return out
-
-
-def _drain(ray: Any, sink: Any, progress: ProgressFn | None) -> None:
-    try:
-        items = ray.get(sink.drain.remote())
-    except Exception:  # noqa: BLE001 - progress is best effort; the outcomes are what count
-        return
-    if progress is not None:
-        for index, rc, sim_s in items:
-            progress(index, rc, sim_s)
+        if latest and now - last >= FORWARD_EVERY_S:
+            last = now
+            yield ("progress", *latest.pop())
 
 
 def ray_outcomes(jobs: Sequence[RouteJob], agent: AgentRef, options: BackendOptions,
@@ -171,46 +163,49 @@ def ray_outcomes(jobs: Sequence[RouteJob], agent: AgentRef, options: BackendOpti
     ray = import_ray()
     connect(options)
     pending: dict[Any, RouteJob] = {}
-    sink = None
     try:
-        sink = ray.remote(num_cpus=0)(ProgressSink).remote()
-        task = ray.remote(num_cpus=1, max_retries=0)(route_task)
+        task = ray.remote(num_cpus=1, max_retries=0, num_returns="streaming")(route_task)
         attempts: collections.Counter[int] = collections.Counter()
 
         def submit(job: RouteJob) -> None:
             attempts[job.index] += 1
-            pending[task.remote(job, agent.spec, sink)] = job
+            pending[task.remote(job, agent.spec)] = job
 
         for job in jobs:
             submit(job)
         while pending:
-            ready, _ = ray.wait(list(pending), num_returns=1, timeout=FORWARD_EVERY_S)
-            _drain(ray, sink, progress)
-            for ref in ready:
-                job = pending.pop(ref)
+            ready, _ = ray.wait(list(pending), num_returns=1)
+            for stream in ready:
+                job = pending[stream]
                 try:
-                    outcome = ray.get(ref)
+                    item = ray.get(next(stream))
+                except StopIteration:  # ended without its outcome: treated as a lost worker
+                    item = None
+                    error: Exception = ray.exceptions.WorkerCrashedError()
                 except ray.exceptions.RayTaskError as exc:
                     raise WorkerFailure(f"route {job.route.id} (record {job.index}): the harness failed in its Ray "
                                         f"task:\n{exc}") from None
                 except ray.exceptions.RayError as exc:
-                    if attempts[job.index] <= MAX_RETRIES:
-                        submit(job)
-                        continue
-                    first = " ".join(str(exc).split())[:300]
-                    outcome = fault_outcome(job, Failure.SIMULATION_CRASHED,
-                                            f"the Ray worker running the route was lost {attempts[job.index]} times "
-                                            f"({type(exc).__name__}: {first})")
-                yield job.index, outcome
+                    item, error = None, exc
+                if item is not None and item[0] == "progress":
+                    if progress is not None:
+                        progress(*item[1:])
+                    continue
+                del pending[stream]
+                if item is not None:
+                    yield job.index, item[1]
+                    continue
+                if attempts[job.index] <= MAX_RETRIES:
+                    submit(job)
+                    continue
+                first = " ".join(str(error).split())[:300]
+                yield job.index, fault_outcome(job, Failure.SIMULATION_CRASHED,
+                                               f"the Ray worker running the route was lost {attempts[job.index]} "
+                                               f"times ({type(error).__name__}: {first})")
     finally:
-        for ref in pending:
+        for stream in pending:
             try:
-                ray.cancel(ref, force=True)
-            except Exception:  # noqa: BLE001 - already gone
-                pass
-        if sink is not None:
-            try:
-                ray.kill(sink)
+                ray.cancel(stream, force=True)
             except Exception:  # noqa: BLE001 - already gone
                 pass
         disconnect()

@@ -155,6 +155,19 @@ class Supervisor:
     def run(self, jobs: Sequence[RouteJob], progress: ProgressFn | None = None) -> Iterator[tuple[int, RouteOutcome]]:
         """Yield ``(index, outcome)`` for every job, in the order they finish. Closing the
         iterator early (or an exception) kills the workers still busy; idle ones stay."""
+        steps = self.steps(jobs, progress)
+        try:
+            for step in steps:
+                if step is not None:
+                    yield step
+        finally:
+            steps.close()  # its own finally kills the busy workers now, not when it is collected
+
+    def steps(self, jobs: Sequence[RouteJob],
+              progress: ProgressFn | None = None) -> Iterator[tuple[int, RouteOutcome] | None]:
+        """:meth:`run`, yielding also ``None`` after every look at the workers that ended no job
+        (at most :data:`POLL_S` apart), so that a caller can act between looks (the Ray task
+        forwards progress then)."""
         todo = collections.deque(jobs)
         try:
             while todo or self._busy:
@@ -167,10 +180,14 @@ class Supervisor:
                     self._busy.append(worker)
                 waits = [w.conn for w in self._busy] + [w.process.sentinel for w in self._busy]
                 multiprocessing.connection.wait(waits, timeout=POLL_S)
+                ended = False
                 for worker in list(self._busy):
                     outcome = self._look(worker, progress)
                     if outcome is not None:
+                        ended = True
                         yield outcome
+                if not ended:
+                    yield None
         finally:
             for worker in self._busy:
                 worker.kill()

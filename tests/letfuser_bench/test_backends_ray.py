@@ -82,6 +82,77 @@ def test_ray_backend_writes_the_file_a_one_worker_run_writes(head: str, tmp_path
     assert same_results(on_ray, local) == []
 
 
+def test_ray_tasks_stream_live_progress_to_the_driver(head: str, tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    """While a route runs its task streams (index, RC, simulated time) to the driver's
+    progress board (no actor in between), simulated time growing."""
+    from letfuser_bench.backends.progress import ProgressBoard
+
+    seen: list[tuple[int, float, float]] = []
+    original = ProgressBoard.progress
+
+    def spy(self: ProgressBoard, index: int, rc: float, sim_s: float) -> None:
+        seen.append((index, rc, sim_s))
+        original(self, index, rc, sim_s)
+
+    monkeypatch.setattr(ProgressBoard, "progress", spy)
+    route = tmp_path / "start.xml"
+    route.write_text(ROUTE_XML)
+    status, err = _main(capsys, "--scenario", "1WN", "--routes", str(route), "--agent", "constant", "--backend", "ray",
+                        "--address", head, "--results", str(tmp_path / "out.json"))
+    assert status == 0, err
+    sims = [s for _, _, s in seen]
+    assert seen and {i for i, _, _ in seen} == {0} and sims == sorted(sims) and sims[-1] > 0
+    record = json.loads((tmp_path / "out.json").read_text())["_checkpoint"]["records"][0]
+    assert sims[-1] <= record["meta"]["duration_game"]
+
+
+def test_a_run_without_address_starts_and_stops_a_local_instance(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    """No ``--address``: the run starts a Ray head of its own (``ray start``, no log monitor,
+    no autoscaler monitor), runs the route on it, and at the end no process of that node is
+    left and its temp dir is gone."""
+    import letfuser_bench.backends.ray_head as ray_head
+
+    made: list[ray_head.LocalHead] = []
+    processes: list[str] = []
+    original_init, original_start = ray_head.LocalHead.__init__, ray_head.LocalHead.start
+
+    def spy_init(self: ray_head.LocalHead, num_cpus: int) -> None:
+        original_init(self, num_cpus)
+        made.append(self)
+
+    def spy_start(self: ray_head.LocalHead) -> str:
+        address = original_start(self)
+        processes.extend(_commands_with(str(self._dir)))
+        return address
+
+    monkeypatch.setattr(ray_head.LocalHead, "__init__", spy_init)
+    monkeypatch.setattr(ray_head.LocalHead, "start", spy_start)
+    route = tmp_path / "start.xml"
+    route.write_text(ROUTE_XML)
+    status, err = _main(capsys, "--scenario", "1WN", "--routes", str(route), "--agent", "constant", "--backend", "ray",
+                        "--results", str(tmp_path / "out.json"))
+    assert status == 0, err
+    assert len(made) == 1 and any("raylet" in c for c in processes) and any("gcs_server" in c for c in processes)
+    assert not any("log_monitor" in c or "autoscaler" in c for c in processes), processes
+    assert not made[0]._dir.exists() and _commands_with(str(made[0]._dir)) == []
+
+
+def _commands_with(text: str) -> list[str]:
+    """The command lines of the live processes that contain ``text``."""
+    out = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                cmd = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+            except OSError:
+                continue
+            if text in cmd:
+                out.append(cmd)
+    return out
+
+
 def _killer(tmp_path: Path, times: int) -> str:
     """An agent that, the first ``times`` route runs, SIGKILLs the Ray worker its route runs under
     (its process's parent) at tick 5, and otherwise drives straight on."""
