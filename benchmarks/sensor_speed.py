@@ -13,7 +13,12 @@ Prints, for an ego driving 0.5 m per frame along a street with moving traffic:
 * suite reads/s — ``SensorSuite.read`` of the agent's full sensor list
   (3 rgb + 3 depth in CARLA BGRA encoding, imu, gps, speed), and of the
   data-collection list with 3 semantic cameras added;
-* strip builds/s — the 160×768 rgb/depth strips from ``input_data``.
+* strip builds/s — the 160×768 rgb/depth strips from ``input_data``;
+* rig renders/s of the strip's columns only (what the environment's default
+  observation draws: the side cameras' 224 kept columns, bit for bit those of
+  the whole images);
+* full environment steps/s (real towns), per wall-clock second and per CPU
+  second of this process.
 
 Runs on one core: numba threads are set to 1 before numba is imported and
 the process is pinned to one CPU (``--no-pin`` to skip). The first frame
@@ -48,11 +53,12 @@ from letfuser_bench.envs.sensors import (  # noqa: E402
     strips_from_input_data,
 )
 from letfuser_bench.envs.sensors import renderer as renderer_module  # noqa: E402
-from letfuser_bench.envs.sensors.letfuser_rig import DEFAULT_RIG  # noqa: E402
+from letfuser_bench.envs.sensors.letfuser_rig import DEFAULT_RIG, strip_columns  # noqa: E402
 from letfuser_bench.envs.sensors.transforms import Mount  # noqa: E402
 from letfuser_bench.envs.sensors.weather import UnknownWeatherError, weather_lighting  # noqa: E402
 from letfuser_bench.envs.world.geometry import BoxSet, Mesh  # noqa: E402
 
+STRIP_WINDOWS = [strip_columns()[f"rgb_{side}"] for side, _ in DEFAULT_RIG.sides()]  #: columns a strip keeps
 RIG_MOUNTS = [Mount(DEFAULT_RIG.x, DEFAULT_RIG.y, DEFAULT_RIG.z, 0.0, 0.0, yaw) for _, yaw in DEFAULT_RIG.sides()]
 
 
@@ -130,8 +136,9 @@ def _busy_route(name: str, plan_route) -> np.ndarray:
                 raise
 
 
-def full_env_rates(town: str, steps: int, seed: int) -> tuple[float, float]:
-    """(our env steps/s with the LeTFuser rig and 1WN traffic, stock intersection-v1 steps/s)."""
+def full_env_rates(town: str, steps: int, seed: int) -> tuple[float, float, float]:
+    """(our env steps/s with the LeTFuser rig and 1WN traffic per wall second, the same per CPU
+    second of this process, stock intersection-v1 steps/s)."""
     import gymnasium as gym
     import highway_env  # noqa: F401
 
@@ -145,11 +152,13 @@ def full_env_rates(town: str, steps: int, seed: int) -> tuple[float, float]:
     for _ in range(5):
         env.step(a)
     t = time.perf_counter()
+    c = time.process_time()
     for k in range(steps):
         _, _, term, trunc, _ = env.step(a if k % 40 < 30 else np.array([0.0, 0.0, 1.0], np.float32))
         if term or trunc:
             env.reset(seed=seed)
     ours = steps / (time.perf_counter() - t)
+    ours_cpu = steps / max(time.process_time() - c, 1e-9)
     stock = gym.make("intersection-v1", config={"action": {"type": "ContinuousAction"}})
     stock.reset(seed=seed)
     rng = np.random.default_rng(seed)
@@ -159,7 +168,7 @@ def full_env_rates(town: str, steps: int, seed: int) -> tuple[float, float]:
         _, _, term, trunc, _ = stock.step(rng.uniform(-1, 1, 2).astype(np.float32))
         if term or trunc:
             stock.reset(seed=int(rng.integers(1 << 30)))
-    return ours, n / (time.perf_counter() - t)
+    return ours, ours_cpu, n / (time.perf_counter() - t)
 
 
 def _best_rate(fn: Callable[[int], object], frames: int, repeat: int) -> tuple[float, float]:
@@ -240,6 +249,9 @@ def main(argv: list[str] | None = None) -> int:
                                n, args.repeat)
         label = "today's flat look" if look == "flat" else "detailed look" + (", antialiased" if args.antialias else "")
         print(_line(f"rig renders, {label} (3 cameras x rgb+depth+semantic, 320x160, one pass each)", wall, cpu))
+        wall, cpu = _best_rate(lambda k, rig=rig: rig.render_mounts(egos[k], RIG_MOUNTS, box_cache[k], lighting,
+                                                                    STRIP_WINDOWS), n, args.repeat)
+        print(_line(f"rig renders, {label}, strip columns only (as the env's observation)", wall, cpu))
 
     for label, specs in (("LETFUSER_RIG", LETFUSER_RIG), ("LETFUSER_RIG_WITH_SEMANTICS", LETFUSER_RIG_WITH_SEMANTICS)):
         suite = SensorSuite(specs, scene, view_range=args.view_range)
@@ -255,9 +267,9 @@ def main(argv: list[str] | None = None) -> int:
         stock = 0.0
         for look in looks:
             renderer_module.DEFAULT_APPEARANCE = look
-            ours, stock = full_env_rates(args.town, args.env_steps, args.seed)
-            print(f"full env steps, {look} look (LeTFuser rig + 1WN traffic, {args.town}): {ours:7.1f}/s wall "
-                  f"({ours / 20.0:.1f}x real time at 20 Hz)")
+            ours, ours_cpu, stock = full_env_rates(args.town, args.env_steps, args.seed)
+            print(f"full env steps, {look} look (LeTFuser rig + 1WN traffic, {args.town}): {ours:7.1f}/s wall, "
+                  f"{ours_cpu:7.1f}/s CPU ({ours / 20.0:.1f}x real time at 20 Hz)")
         renderer_module.DEFAULT_APPEARANCE = "detailed"
         print(f"stock highway-env intersection-v1 steps (ContinuousAction, random): {stock:7.1f}/s wall; "
               f"ours / stock = {ours / stock:.1f}")

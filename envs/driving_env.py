@@ -108,7 +108,7 @@ from letfuser_bench.envs.sensors import (
     gnss_from_location,
     random_lighting,
 )
-from letfuser_bench.envs.sensors.letfuser_rig import CAMERA_POSITIONS, DEFAULT_RIG, build_strip
+from letfuser_bench.envs.sensors.letfuser_rig import CAMERA_POSITIONS, DEFAULT_RIG, build_strip, strip_columns
 from letfuser_bench.envs.sensors.specs import CameraSpec, GnssSpec, ImuSpec, LidarSpec, SpeedometerSpec
 from letfuser_bench.envs.simulation import DT, World, validate_seed
 from letfuser_bench.envs.world.commands import N_COMMANDS, RoadOption, command_index
@@ -286,6 +286,7 @@ class DrivingEnv(gym.Env):
         self._normalised_action = bool(c["action"]["normalised"])
         scene = prepared_scene(self.town)
         self._rig = SensorSuite(LETFUSER_RIG_WITH_SEMANTICS_DICTS, scene)
+        self._strip_columns = strip_columns()  # the rig's frames feed strips only: columns a strip drops aren't drawn
         self._gnss_ref = (0.0, 0.0)
         if self.observation_mode == "sensors":
             self.suite = SensorSuite(sensors or [], scene)
@@ -577,13 +578,14 @@ class DrivingEnv(gym.Env):
     def render_rig(self) -> dict[str, np.ndarray]:
         """The LeTFuser rig's strips for the current tick, whatever the observation mode:
         ``rgb`` (160, 768, 3) uint8, ``depth`` (160, 768) float32 [m], ``semantics`` (160, 768) uint8."""
-        return _strips(self._rig.render_cameras(self.kinematics(), self.world.boxes(), self.lighting))
+        return _strips(self._rig.render_cameras(self.kinematics(), self.world.boxes(), self.lighting,
+                                                self._strip_columns))
 
     def _observe_letfuser(self) -> dict[str, Any]:
         """The default observation, from the raw camera frames (no CARLA encoding needed)."""
         w = self.world
         ego = self.kinematics()
-        f = self._rig.render_cameras(ego, w.boxes(), self.lighting)
+        f = self._rig.render_cameras(ego, w.boxes(), self.lighting, self._strip_columns)
         self._last_frames = f
         self._last_input = {}
         strips = _strips(f, semantics=False)
@@ -592,7 +594,7 @@ class DrivingEnv(gym.Env):
         compass = compass_from_yaw(ego.yaw)
         target, command = self._target_and_command()
         return {
-            "rgb": rgb, "depth": depth.astype(np.float32), "gps": np.array([lat, lon], np.float64),
+            "rgb": rgb, "depth": depth.astype(np.float32, copy=False), "gps": np.array([lat, lon], np.float64),
             "compass": np.array([compass], np.float32), "speed": np.array([self.world.ego.state.speed], np.float32),
             "target_point": target.astype(np.float32), "command": int(command),
         }
@@ -685,7 +687,7 @@ def _strips(frames: dict[str, Any], semantics: bool = True) -> dict[str, np.ndar
     ``depth`` (160, 768) float32 [m] and, if asked, ``semantics`` (160, 768) uint8."""
     sides = CAMERA_POSITIONS
     out = {"rgb": build_strip("rgb", *(frames[f"rgb_{s}"].bgra for s in sides)),
-           "depth": build_strip("depth", *(frames[f"depth_{s}"].depth for s in sides)).astype(np.float32)}
+           "depth": build_strip("depth", *(frames[f"depth_{s}"].depth for s in sides)).astype(np.float32, copy=False)}
     if semantics:
         out["semantics"] = build_strip("semantic", *(frames[f"semantics_{s}"].semantic for s in sides))
     return out

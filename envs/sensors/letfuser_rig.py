@@ -41,6 +41,7 @@ __all__ = [
     "letfuser_sensor_dicts",
     "rig_cameras",
     "strip_crop",
+    "strip_columns",
     "rgb_strip",
     "depth_strip",
     "semantic_strip",
@@ -150,6 +151,16 @@ def strip_crop(width: int = LETFUSER_CAMERA_WIDTH, strip_width: int = LETFUSER_S
     if excess < 0 or excess % 2 or excess // 2 > width:
         raise ValueError(f"cannot centre-crop 3 x {width} px to {strip_width}")
     return excess // 2
+
+
+def strip_columns(rig: CameraRig = DEFAULT_RIG, prefixes: tuple[str, ...] = ("rgb", "depth", "semantics")
+                  ) -> dict[str, tuple[int, int]]:
+    """The pixel columns ``(lo, hi)`` (``hi`` excluded) of each ``<prefix>_<side>`` camera that
+    the strip keeps: the left camera's right part, all of the front, the right camera's left part
+    (for :meth:`SensorSuite.render_cameras`, which then draws only those)."""
+    c = strip_crop(rig.width, rig.strip_width)
+    keep = {"left": (c, rig.width), "front": (0, rig.width), "right": (0, rig.width - c)}
+    return {f"{p}_{side}": keep[side] for p in prefixes for side in CAMERA_POSITIONS}
 
 
 def rig_cameras(input_data: Mapping[str, tuple[int, Any]], kind: str,

@@ -30,6 +30,9 @@ Algorithm, per camera (all cameras of one call share resolution and fov):
    evaluated from the face plane in camera space; it is exactly affine in
    screen space (perspective-correct), so depth is exact per pixel. The
    z-buffer keeps ``w`` (float32) and a key ``triangle id | layer << 24``.
+   A camera may be given a window of pixel columns (``columns``): spans are
+   cut to it, each still stepping ``w`` from its whole-image start, so the
+   window's pixels keep their bits and the rest is left as sky.
 5. **Decals.** When an incoming fragment and the stored one agree in ``w`` to
    within ``decal_tol`` (relative) the higher layer wins; otherwise the
    nearer one does. Depth is never offset.
@@ -149,18 +152,22 @@ def _occluded(i0, i1, j0, j1, wmax, tile_minw, tile_dirty, wbuf, width, height):
 
 @njit(cache=True)
 def _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
-                wbuf, kbuf, tile_dirty, width, height):
-    """Scan-convert one screen triangle into the w / key buffers."""
+                wbuf, kbuf, tile_dirty, width, height, col_lo, col_hi):
+    """Scan-convert one screen triangle into the w / key buffers, columns [col_lo, col_hi) only.
+
+    Each span starts at the same pixel as on the whole image and ``w`` steps along it in
+    the same additions, so a pixel gets the same bits whatever the column window.
+    """
     area = (u1 - u0) * (v2 - v0) - (u2 - u0) * (v1 - v0)
     if area == 0.0:
         return
     j0, j1 = _pixel_range(min(v0, min(v1, v2)), max(v0, max(v1, v2)), height)
     ib0, ib1 = _pixel_range(min(u0, min(u1, u2)), max(u0, max(u1, u2)), width)
-    if j0 > j1 or ib0 > ib1:
+    if j0 > j1 or max(ib0, col_lo) > min(ib1, col_hi - 1):
         return
     # the tiles this triangle may write to need their farthest depth recomputed before the next test
     for ty in range(j0 >> TILE_SHIFT, (j1 >> TILE_SHIFT) + 1):
-        for tx in range(ib0 >> TILE_SHIFT, (ib1 >> TILE_SHIFT) + 1):
+        for tx in range(max(ib0, col_lo) >> TILE_SHIFT, (min(ib1, col_hi - 1) >> TILE_SHIFT) + 1):
             tile_dirty[ty, tx] = 1
     t0, a0u, a0v, k0 = _edge_setup(u0, v0, u1, v1, u2, v2)
     t1, a1u, a1v, k1 = _edge_setup(u1, v1, u2, v2, u0, v0)
@@ -191,9 +198,13 @@ def _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
                 i0 = max(i0, math.ceil(xb - 0.5))
             else:
                 i1 = min(i1, math.floor(xb - 0.5))
-        if i0 > i1:
+        i1 = min(i1, col_hi - 1)
+        if max(i0, col_lo) > i1:
             continue
         w = wa * (i0 + 0.5) + wb * y + wc
+        while i0 < col_lo:
+            w += wa
+            i0 += 1
         for i in range(i0, i1 + 1):
             wold = wbuf[j, i]
             if w > wold:
@@ -209,8 +220,9 @@ def _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
 @njit(cache=True)
 def _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, key, layer,
                fx, fy, cx, cy, width, height, near, tol,
-               wbuf, kbuf, tile_minw, tile_dirty, occlusion):
-    """Cull, near-clip, project and rasterise one camera-space triangle.
+               wbuf, kbuf, tile_minw, tile_dirty, occlusion, col_lo, col_hi):
+    """Cull, near-clip, project and rasterise one camera-space triangle (pixel columns
+    [col_lo, col_hi) only).
 
     Camera space: x forward (depth), y right, z up [m]. Returns True if the
     face was handed to the scan converter (it may still cover no pixel centre).
@@ -247,6 +259,8 @@ def _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, key, layer,
         v2 = cy - fy * z2 * iw2
         j0, j1 = _pixel_range(min(v0, min(v1, v2)), max(v0, max(v1, v2)), height)
         i0, i1 = _pixel_range(min(u0, min(u1, u2)), max(u0, max(u1, u2)), width)
+        i0 = max(i0, col_lo)
+        i1 = min(i1, col_hi - 1)
         if j0 > j1 or i0 > i1:
             return False
         wmax = max(iw0, max(iw1, iw2)) * (1.0 + tol)
@@ -268,7 +282,7 @@ def _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, key, layer,
     wc = (nx - ny * cx / fx + nz * cy / fy) * inv_d
     if all_in:
         _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
-                    wbuf, kbuf, tile_dirty, width, height)
+                    wbuf, kbuf, tile_dirty, width, height, col_lo, col_hi)
         return True
     # near clipping (Sutherland-Hodgman on x >= near) into <= 4 vertices
     n_out = 0
@@ -318,12 +332,12 @@ def _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, key, layer,
     u2 = cx + fx * py2 / px2
     v2 = cy - fy * pz2 / px2
     _raster_tri(u0, v0, u1, v1, u2, v2, wa, wb, wc, key, layer, tol,
-                wbuf, kbuf, tile_dirty, width, height)
+                wbuf, kbuf, tile_dirty, width, height, col_lo, col_hi)
     if n_out == 4:
         u3 = cx + fx * py3 / px3
         v3 = cy - fy * pz3 / px3
         _raster_tri(u0, v0, u2, v2, u3, v3, wa, wb, wc, key, layer, tol,
-                    wbuf, kbuf, tile_dirty, width, height)
+                    wbuf, kbuf, tile_dirty, width, height, col_lo, col_hi)
     return True
 
 
@@ -429,8 +443,9 @@ def _to_cam(wx, wy, wz, px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22)
 
 @njit(cache=True)
 def _volume_occluded(xa, xb, ya, yb, za, zb, px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22,
-                     fx, fy, cx, cy, width, height, near, tol, wbuf, tile_minw, tile_dirty):
-    """True if the axis-aligned world box [xa,xb]x[ya,yb]x[za,zb] is hidden or off-screen."""
+                     fx, fy, cx, cy, width, height, near, tol, wbuf, tile_minw, tile_dirty, col_lo, col_hi):
+    """True if the axis-aligned world box [xa,xb]x[ya,yb]x[za,zb] is hidden or off-screen
+    (outside pixel columns [col_lo, col_hi) counts as off-screen)."""
     umin = vmin = np.inf
     umax = vmax = -np.inf
     wmax = 0.0
@@ -451,6 +466,8 @@ def _volume_occluded(xa, xb, ya, yb, za, zb, px, py, pz, r00, r01, r02, r10, r11
         wmax = max(wmax, iw)
     j0, j1 = _pixel_range(vmin, vmax, height)
     i0, i1 = _pixel_range(umin, umax, width)
+    i0 = max(i0, col_lo)
+    i1 = min(i1, col_hi - 1)
     if j0 > j1 or i0 > i1:
         return True
     return _occluded(i0, i1, j0, j1, wmax * (1.0 + tol), tile_minw, tile_dirty, wbuf, width, height)
@@ -897,7 +914,7 @@ def render_views(
     out_bgra32, out_depth, out_sem,
     wbuf, kbuf, tile_minw, tile_dirty, tri_pk, tri_sem,
     detail, fmat, box_emit, tex_seed, tex, ftile, antialias,
-    smap, smap_x0, smap_y0, smap_res, casters, dmap, tri_mat, aa_buf,
+    smap, smap_x0, smap_y0, smap_res, casters, dmap, tri_mat, aa_buf, columns,
 ):
     """Render C cameras (same resolution and intrinsics) of a mesh + boxes.
 
@@ -940,6 +957,11 @@ def render_views(
             (``tex_seed`` seeds the rain streaks); scratch
             ``tri_mat`` (F + 12 N,) uint8.
         antialias: soften colour edges (scratch ``aa_buf`` (H, W) uint32).
+        columns: (C, 2) int64 pixel columns [lo, hi) of each camera that are drawn; the
+            others show what a camera sees where nothing is hit (sky, far depth, sky tag).
+            Drawn columns have the same bits as in a whole image (the window is widened to
+            even columns, whole texture blocks, and with ``antialias`` by one more column on
+            each side for the edge filter).
         The flat look (``detail`` False, no antialias) is the original box world.
     """
     n_faces = fv.shape[0]
@@ -988,6 +1010,10 @@ def render_views(
         r10, r11, r12 = cams[c, 6], cams[c, 7], cams[c, 8]
         r20, r21, r22 = cams[c, 9], cams[c, 10], cams[c, 11]
         cur = stamp_base + c
+        # whole 2x2 texture blocks (the texture of a block is evaluated at its first pixel on a face)
+        # and, for the anti-aliasing filter, the neighbours of the edge columns
+        col_lo = max(0, (columns[c, 0] - (1 if antialias else 0)) & ~1)
+        col_hi = min(width, (columns[c, 1] + (2 if antialias else 1)) & ~1)
         wbuf[:, :] = inv_far
         kbuf[:, :] = -1
         tile_minw[:, :] = inv_far
@@ -1052,7 +1078,7 @@ def render_views(
                     tri_pk[tid] = pk
                     _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, tid, 0,
                                fx, fy, cx, cy, width, height, near, decal_tol,
-                               wbuf, kbuf, tile_minw, tile_dirty, occlusion)
+                               wbuf, kbuf, tile_minw, tile_dirty, occlusion, col_lo, col_hi)
         # static mesh: cells in range and wedge, front to back
         ix0 = max(0, int(math.floor((px - view_range - grid_x0) / cell)))
         ix1 = min(nx_cells - 1, int(math.floor((px + view_range - grid_x0) / cell)))
@@ -1087,7 +1113,8 @@ def render_views(
                     cell_bounds[cidx, 0], cell_bounds[cidx, 1], cell_bounds[cidx, 2],
                     cell_bounds[cidx, 3], cell_bounds[cidx, 4], cell_bounds[cidx, 5],
                     px, py, pz, r00, r01, r02, r10, r11, r12, r20, r21, r22,
-                    fx, fy, cx, cy, width, height, near, decal_tol, wbuf, tile_minw, tile_dirty):
+                    fx, fy, cx, cy, width, height, near, decal_tol, wbuf, tile_minw, tile_dirty,
+                    col_lo, col_hi):
                 it1 = cell_mid[cidx]
             for it in range(it0, it1):
                 f = cell_items[it]
@@ -1103,7 +1130,7 @@ def render_views(
                 lay = np.int32(flay[f])
                 if _draw_face(x0, y0, z0, x1, y1, z1, x2, y2, z2, f | (lay << 24), lay,
                               fx, fy, cx, cy, width, height, near, decal_tol,
-                              wbuf, kbuf, tile_minw, tile_dirty, occlusion):
+                              wbuf, kbuf, tile_minw, tile_dirty, occlusion, col_lo, col_hi):
                     tri_pk[f] = _shade(fn[f, 0], fn[f, 1], fn[f, 2], fv[f, 0, 0], fv[f, 0, 1], fv[f, 0, 2],
                                        px, py, pz, falb[f, 0], falb[f, 1], falb[f, 2], light)
                     tri_sem[f] = fsem[f]

@@ -416,6 +416,7 @@ class CameraRenderer:
         rotations: np.ndarray,
         boxes: BoxSet | None = None,
         lighting: Lighting | None = None,
+        columns: Sequence[tuple[int, int] | None] | None = None,
     ) -> RenderOutput:
         """Render C cameras given world poses.
 
@@ -426,6 +427,12 @@ class CameraRenderer:
             boxes: the dynamic boxes of this frame (vehicles, walkers, lamps); boxes with a
                 pitch or roll (on a hill) are drawn tilted about their bottom centre.
             lighting: frame lighting (default :data:`DEFAULT_LIGHTING`).
+            columns: per camera, the pixel columns ``(lo, hi)`` (``lo`` included, ``hi``
+                excluded) a caller needs, or None for all; None: every column of every camera.
+                The columns asked for have the bits of a whole image (the window drawn widens
+                to even columns, and by one more on each side with ``antialias``); the others
+                read as sky (nothing hit: sky colour, :data:`FAR_PLANE`, tag 13). It saves the
+                work of columns a crop drops (the LeTFuser strip keeps 224 of a side camera's 320).
 
         Returns:
             Freshly allocated images (the caller may keep or modify them).
@@ -433,6 +440,7 @@ class CameraRenderer:
         positions = np.asarray(positions, np.float64).reshape(-1, 3)
         rotations = np.asarray(rotations, np.float64).reshape(-1, 3, 3)
         n = positions.shape[0]
+        cols = self._columns(columns, n)
         cams = np.ascontiguousarray(np.concatenate([positions, rotations.reshape(n, 9)], axis=1))
         pb, bsem, balb = pack_boxes(boxes)
         detail = self.appearance == "detailed"
@@ -477,9 +485,27 @@ class CameraRenderer:
             bgra.view(np.uint32).reshape(n, h, w), depth, sem,
             self._wbuf, self._kbuf, self._tile_minw, self._tile_dirty, self._tri_pk, self._tri_sem,
             detail, s.fmat, emit, s.texture_seed, s.noise, s.facade, self.antialias,
-            smap, sx0, sy0, sres, casters, self._dmap, self._tri_mat, self._aa_buf,
+            smap, sx0, sy0, sres, casters, self._dmap, self._tri_mat, self._aa_buf, cols,
         )
         return RenderOutput(bgra, depth, sem)
+
+    def _columns(self, columns: Sequence[tuple[int, int] | None] | None, n: int) -> np.ndarray:
+        """(n, 2) int64 column windows [lo, hi) of :meth:`render`'s ``columns``; ValueError if malformed."""
+        cols = np.empty((n, 2), np.int64)
+        cols[:, 0] = 0
+        cols[:, 1] = self.width
+        if columns is None:
+            return cols
+        if len(columns) != n:
+            raise ValueError(f"columns: one (lo, hi) or None per camera ({n}), got {len(columns)}")
+        for k, c in enumerate(columns):
+            if c is None:
+                continue
+            lo, hi = int(c[0]), int(c[1])
+            if not 0 <= lo < hi <= self.width:
+                raise ValueError(f"columns: camera {k}: ({lo}, {hi}) is not a column range within 0..{self.width}")
+            cols[k] = lo, hi
+        return cols
 
     def render_mounts(
         self,
@@ -487,12 +513,14 @@ class CameraRenderer:
         mounts: Sequence[Mount],
         boxes: BoxSet | None = None,
         lighting: Lighting | None = None,
+        columns: Sequence[tuple[int, int] | None] | None = None,
     ) -> RenderOutput:
         """Render cameras mounted on a vehicle at ``ego`` (x, y, z [m], yaw [rad]).
 
-        ``ego.pitch`` / ``ego.roll`` [rad] are used when present.
+        ``ego.pitch`` / ``ego.roll`` [rad] are used when present; ``columns`` as in :meth:`render`.
         """
         pitch = float(getattr(ego, "pitch", 0.0))
         roll = float(getattr(ego, "roll", 0.0))
         poses = [sensor_world_pose(ego.x, ego.y, ego.z, ego.yaw, m, pitch, roll) for m in mounts]
-        return self.render(np.array([p for p, _ in poses]), np.array([r for _, r in poses]), boxes, lighting)
+        return self.render(np.array([p for p, _ in poses]), np.array([r for _, r in poses]), boxes, lighting,
+                           columns)

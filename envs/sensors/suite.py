@@ -133,9 +133,17 @@ class SensorSuite:
         return [s.id for s in self.specs if isinstance(s, CameraSpec)]
 
     def render_cameras(self, ego: EgoKinematics, boxes: BoxSet | None = None,
-                       lighting: Lighting | None = None) -> dict[str, CameraFrame]:
-        """Raw images of every camera id (co-located cameras share the same arrays)."""
-        outputs = {g: r.render_mounts(ego, mounts, boxes, lighting) for g, (r, mounts) in self._groups.items()}
+                       lighting: Lighting | None = None,
+                       columns: Mapping[str, tuple[int, int]] | None = None) -> dict[str, CameraFrame]:
+        """Raw images of every camera id (co-located cameras share the same arrays).
+
+        ``columns`` maps camera ids to the pixel columns ``(lo, hi)`` their caller needs (see
+        :meth:`CameraRenderer.render`; a pass shared by several ids draws the union of theirs,
+        and all columns as soon as one of them is not listed); the other columns read as sky.
+        """
+        windows = self._windows(columns) if columns else {}
+        outputs = {g: r.render_mounts(ego, mounts, boxes, lighting, windows.get(g))
+                   for g, (r, mounts) in self._groups.items()}
         frames: dict[str, CameraFrame] = {}
         cache: dict[tuple, CameraFrame] = {}
         for cid, (g, k) in self._pass_of.items():
@@ -144,6 +152,20 @@ class SensorSuite:
                 cache[(g, k)] = CameraFrame(o.bgra[k], o.depth[k], o.semantic[k])
             frames[cid] = cache[(g, k)]
         return frames
+
+    def _windows(self, columns: Mapping[str, tuple[int, int]]) -> dict[tuple[int, int, float], list]:
+        """Per render group, the column window of each of its passes (None: all columns)."""
+        spans: dict[tuple[tuple[int, int, float], int], tuple[int, int] | None] = {}
+        for cid, key in self._pass_of.items():
+            c = columns.get(cid)
+            if c is None:
+                spans[key] = None
+            elif key not in spans:
+                spans[key] = (int(c[0]), int(c[1]))
+            elif spans[key] is not None:
+                lo, hi = spans[key]
+                spans[key] = (min(lo, int(c[0])), max(hi, int(c[1])))
+        return {g: [spans[(g, k)] for k in range(len(mounts))] for g, (_, mounts) in self._groups.items()}
 
     def read_with_frames(
         self, ego: EgoKinematics, boxes: BoxSet | None, frame: int, lighting: Lighting | None = None,

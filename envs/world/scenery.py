@@ -106,10 +106,17 @@ class Scenery:
         if not self.light_heads:
             return BoxSet.empty()
         n = len(self.light_heads)
-        centers = np.concatenate([h.lamps[:, :2] for h in self.light_heads])
-        z = np.concatenate([h.lamps[:, 2] for h in self.light_heads]) - 0.13
-        yaw = np.repeat([h.yaw for h in self.light_heads], 3)
-        state = lane_state[[h.lane for h in self.light_heads]]
+        # the lamps' places do not change: gathered once (fresh copies are handed out below)
+        lamps = self.__dict__.get("_lamp_layout")
+        if lamps is None or lamps[0] != n:
+            lamps = (n, np.concatenate([h.lamps[:, :2] for h in self.light_heads]),
+                     np.concatenate([h.lamps[:, 2] for h in self.light_heads]) - 0.13,
+                     np.repeat([h.yaw for h in self.light_heads], 3),
+                     np.array([h.lane for h in self.light_heads], np.int64))
+            self.__dict__["_lamp_layout"] = lamps
+        _, centers, z, yaw, head_lanes = lamps
+        centers, z, yaw = centers.copy(), z.copy(), yaw.copy()
+        state = lane_state[head_lanes]
         lit = np.array([(255, 40, 30), (255, 200, 0), (40, 255, 80)], np.uint8)
         dark = np.array([(60, 15, 15), (60, 50, 10), (15, 50, 20)], np.uint8)
         colors = np.empty((n, 3, 3), np.uint8)
