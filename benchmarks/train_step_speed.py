@@ -10,6 +10,7 @@ rounds, so machine noise hits them alike:
 * ``torch``: the same class on torch ops (what ``train`` used before, and uses on a GPU);
 * ``autograd``: the twice-differentiable path of the same maths (``mgn``'s last batch);
 * ``one_hot``: the textbook BCE + Dice over an explicit one-hot map;
+* ``balanced``: ``--seg-loss balanced`` (per-class Dice) on the numba kernels;
 * ``before``: the step as it was before the numba kernels: ``torch`` with the decoder's sigmoid
   taken in place on a view of its last GEMM, which made autograd copy the full-resolution map
   back in the backward (``CopySlices``).
@@ -33,11 +34,11 @@ import types
 import torch
 import torch.nn.functional as F
 
-from letfuser_bench import losses
 from letfuser_bench.agents.letfuser import build_model
 from letfuser_bench.agents.letfuser.config import IMAGE_HEIGHT, IMAGE_WIDTH, N_CLASSES
 from letfuser_bench.agents.letfuser.model import LeTFuser, _up
-from letfuser_bench.training.losses import segmentation_loss
+from letfuser_bench.training import losses
+from letfuser_bench.training.losses import balanced_segmentation_loss, segmentation_loss
 from letfuser_bench.training.trainer import batch_to, resolve_device
 
 
@@ -122,13 +123,14 @@ def main() -> None:
     torch_loss = lambda p, y: segmentation_loss(p, y, backend="torch")  # noqa: E731
     variants: dict[str, tuple[Callable[[torch.Tensor, torch.Tensor], torch.Tensor], bool]] = {
         "numba": (lambda p, y: segmentation_loss(p, y, backend="numba"), False),
+        "balanced": (lambda p, y: balanced_segmentation_loss(p, y, backend="numba"), False),
         "torch": (torch_loss, False),
         "autograd": (lambda p, y: segmentation_loss(p, y, twice_differentiable=True), False),
         "one_hot": (one_hot_segmentation_loss, False),
         "before": (torch_loss, True),
     }
     if device.type != "cpu" or losses._kernels is None:  # the numba kernels read CPU memory (and need numba)
-        del variants["numba"]
+        del variants["numba"], variants["balanced"]
 
     def timed(seg: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], in_place: bool) -> float:
         if in_place:

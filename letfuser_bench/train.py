@@ -1,7 +1,8 @@
 """Train LeTFuser on a recorded set: ``python -m letfuser_bench.train``.
 
     python -m letfuser_bench.train --config lite|paper --data DIR [--epochs N] [--resume CKPT [--reset-best]]
-        [--init WEIGHTS] [--out DIR] [--weighting mgn|gradnorm|none] [--batch-size 20] [--max-frames N]
+        [--init WEIGHTS] [--out DIR] [--weighting mgn|gradnorm|none] [--seg-loss paper|balanced]
+        [--batch-size 20] [--max-frames N]
         [--epoch-frames N] [--val-frames N] [--lr LR] [--speed-dropout P] [--no-speed-input]
         [--wait-weight W] [--start-weight S] [--model-options JSON] [--device cpu|cuda|cuda:N]
         [--workers N] [--threads N] [--seed N] [--quiet]
@@ -35,6 +36,9 @@ def _build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--resume", default=None, help="a last.pt checkpoint")
     ap.add_argument("--out", default=d.out)
     ap.add_argument("--weighting", default=d.weighting, help="mgn (as coded), gradnorm (as meant) or none")
+    ap.add_argument("--seg-loss", default=d.seg_loss,
+                    help="paper (BCE + Dice over the batch, as coded) or balanced (BCE + the mean of each "
+                         "present class's Dice loss: the small classes count)")
     ap.add_argument("--batch-size", default=str(d.batch_size))
     ap.add_argument("--max-frames", default="0", help="train on at most this many frames (0 = all)")
     ap.add_argument("--epoch-frames", default="0",
@@ -85,7 +89,8 @@ def parse_args(argv: list[str] | None) -> TrainOptions:
     if ints["seed"] < 0:
         raise ValueError(f"--seed {ints['seed']}: give an integer >= 0")
     return TrainOptions(config=args.config, data=args.data, out=args.out, weighting=args.weighting,
-                        resume=args.resume, reset_best=args.reset_best, init=args.init, model_options=model_options,
+                        seg_loss=args.seg_loss, resume=args.resume, reset_best=args.reset_best, init=args.init,
+                        model_options=model_options,
                         speed_input=not args.no_speed_input, device=args.device, quiet=args.quiet, **ints, **floats)
 
 

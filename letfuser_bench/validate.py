@@ -10,8 +10,10 @@ Scores a network on the validation split that ``train`` uses
 ``--batch-size`` to match its log) and prints the validation losses and metrics as JSON: the
 paper's Table 3 (Acc_TL, MAE_SP, BCE_SEG, MAE_WP, MAE_ST, MAE_TH, MAE_BR) and the segmentation's IoU (``mIoU_SEG``,
 ``IoU_road``, ``IoU_vehicle``, ``IoU_pedestrian``, ``IoU_traffic_light``; null for a class
-without labelled pixels). The model card's rows were scored on town05 recordings of evaluation
-routes, which this split no longer reads. The work is :func:`letfuser_bench.training.trainer.evaluate`.
+without labelled pixels) and the light head's ``recall_TL`` and ``precision_TL``; the
+segmentation loss is the one the weights were trained with (``seg_loss`` in their sidecar).
+The model card's rows were scored on town05 recordings of evaluation routes, which this split
+no longer reads. The work is :func:`letfuser_bench.training.trainer.evaluate`.
 """
 from __future__ import annotations
 
@@ -58,7 +60,8 @@ def validate(weights: str, data: str, val_frames: int = 0, quiet: bool = True, b
     val_set: Any = evenly_spaced(LeTFuserDataset(folders), val_frames)
     loader = DataLoader(val_set, batch_size=batch_size, shuffle=False, pin_memory=dev.type == "cuda")
     batches = tqdm(loader, desc="validate", disable=quiet, file=sys.stderr, dynamic_ncols=True, unit="batch")
-    losses, metrics = evaluate(model, batches)
+    seg_loss = extra.get("seg_loss", "paper")  # the loss the run trained with, so that the log is reproduced
+    losses, metrics = evaluate(model, batches, seg_loss=seg_loss if isinstance(seg_loss, str) else "paper")
     return {"weights": str(weights), "val_frames": len(val_set), "val": losses,
             "val_total": sum(losses.values()), "metrics": json_numbers(metrics)}
 

@@ -17,7 +17,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from numba import njit
 
-__all__ = ["row_sums", "row_gradients", "segmentation_sums", "segmentation_gradient"]
+__all__ = ["row_sums", "row_gradients", "segmentation_sums", "segmentation_class_sums", "segmentation_gradient"]
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -60,8 +60,9 @@ def row_sums(scores, labels, n_classes, eps, out, r0, r1):  # pragma: no cover -
 def row_gradients(scores, labels, n_classes, eps, inv_n, common, true_extra, scale, grad,
                   r0, r1):  # pragma: no cover - compiled
     """∂(BCE mean + 1 − Dice)/∂score × ``scale`` for rows ``r0 ≤ r < r1`` (layout as
-    :func:`row_sums`), in float32: ``inv_n / (1 − x) + common`` off the class,
-    ``−inv_n / x + common + true_extra`` on it, 0 where the clamp holds the score
+    :func:`row_sums`), in float32: ``inv_n / (1 − x) + common[c]`` off the class,
+    ``−inv_n / x + common[c] + true_extra[c]`` on it (``common``, ``true_extra``: (C,) float64,
+    the Dice terms of class c), 0 where the clamp holds the score
     (|score − 0.5| > 0.5 − eps; NaN where the score is NaN, as on the torch path)."""
     lo = np.float32(eps)
     hi = np.float32(1.0 - eps)
@@ -70,13 +71,13 @@ def row_gradients(scores, labels, n_classes, eps, inv_n, common, true_extra, sca
     one = np.float32(1.0)
     zero = np.float32(0.0)
     f_inv = np.float32(inv_n)
-    f_off = np.float32(common)
-    f_on = np.float32(common + true_extra)
     f_scale = np.float32(scale)
     top = n_classes - 1
     for r in range(r0, r1):
         b, c = divmod(r, n_classes)
         row, lab, out = scores[r], labels[b], grad[r]
+        f_off = np.float32(common[c])
+        f_on = np.float32(common[c] + true_extra[c])
         for i in range(row.shape[0]):
             x = row[i]
             inside = not (abs(x - half) > edge)  # as the torch path's mask: a NaN score keeps its NaN
@@ -104,19 +105,38 @@ def _run(kernel, rows: int, threads: int, *args) -> None:
             f.result()
 
 
-def segmentation_sums(scores: np.ndarray, labels: np.ndarray, eps: float, threads: int) -> tuple[float, float, float]:
-    """(Σ log-likelihood terms of the BCE, Σ clamped scores, Σ clamped scores of the true class)
-    of ``scores`` (B, C, H, W) float32 against ``labels`` (B, H, W) int64, summed in float64."""
+def _row_table(scores: np.ndarray, labels: np.ndarray, eps: float, threads: int) -> np.ndarray:
     b, c = scores.shape[:2]
     flat, lab = scores.reshape(b * c, -1), labels.reshape(b, -1)
     out = np.zeros((3, b * c), np.float64)
     _run(row_sums, b * c, threads, flat, lab, c, eps, out)
+    return out
+
+
+def segmentation_sums(scores: np.ndarray, labels: np.ndarray, eps: float, threads: int) -> tuple[float, float, float]:
+    """(Σ log-likelihood terms of the BCE, Σ clamped scores, Σ clamped scores of the true class)
+    of ``scores`` (B, C, H, W) float32 against ``labels`` (B, H, W) int64, summed in float64."""
+    out = _row_table(scores, labels, eps, threads)
     return float(out[0].sum()), float(out[1].sum()), float(out[2].sum())
 
 
-def segmentation_gradient(scores: np.ndarray, labels: np.ndarray, eps: float, inv_n: float, common: float,
-                          true_extra: float, scale: float, threads: int, grad: np.ndarray) -> None:
-    """Write :func:`row_gradients` of every row into ``grad`` (the scores' shape, float32)."""
+def segmentation_class_sums(scores: np.ndarray, labels: np.ndarray, eps: float,
+                            threads: int) -> tuple[float, np.ndarray, np.ndarray]:
+    """(Σ log-likelihood terms of the BCE, per class Σ clamped scores (C,), per class Σ clamped
+    scores over the class's pixels (C,)), summed in float64 (frames added in order)."""
     b, c = scores.shape[:2]
-    _run(row_gradients, b * c, threads, scores.reshape(b * c, -1), labels.reshape(b, -1), c, eps, inv_n, common,
-         true_extra, scale, grad.reshape(b * c, -1))
+    out = _row_table(scores, labels, eps, threads)
+    per_class = out[1:].reshape(2, b, c).sum(axis=1)
+    return float(out[0].sum()), per_class[0], per_class[1]
+
+
+def segmentation_gradient(scores: np.ndarray, labels: np.ndarray, eps: float, inv_n: float,
+                          common: float | np.ndarray, true_extra: float | np.ndarray, scale: float, threads: int,
+                          grad: np.ndarray) -> None:
+    """Write :func:`row_gradients` of every row into ``grad`` (the scores' shape, float32);
+    ``common`` and ``true_extra`` are one value for every class or one per class (C,)."""
+    b, c = scores.shape[:2]
+    common_c = np.ascontiguousarray(np.broadcast_to(np.asarray(common, np.float64), (c,)))
+    extra_c = np.ascontiguousarray(np.broadcast_to(np.asarray(true_extra, np.float64), (c,)))
+    _run(row_gradients, b * c, threads, scores.reshape(b * c, -1), labels.reshape(b, -1), c, eps, inv_n, common_c,
+         extra_c, scale, grad.reshape(b * c, -1))

@@ -32,11 +32,18 @@ try:
 except ImportError:  # pragma: no cover - numba missing
     _kernels = None
 
+SEGMENTATION_LOSSES: tuple[str, ...] = ("paper", "balanced")
+"""``paper``: BCE (mean) + (1 − Dice over the whole batch), as coded in the reference; every pixel
+counts alike in the Dice, so road, building and sky outweigh a car or a person and a decoder that
+never predicts the small classes loses little. ``balanced``: the same BCE + the mean over the
+classes present in the batch of each class's own (1 − Dice) (a documented departure)."""
+
 SEGMENTATION_BACKENDS: tuple[str, ...] = ("auto", "numba", "torch")
 """How the first-order segmentation loss is computed: ``numba`` (two fused passes over the scores),
 ``torch`` (the torch ops of the same maths) or ``auto`` (numba for float32 CPU scores, else torch)."""
 
-__all__ = ["TASKS", "INITIAL_WEIGHTS", "SEGMENTATION_BACKENDS", "segmentation_loss", "task_losses", "TaskWeighting",
+__all__ = ["TASKS", "INITIAL_WEIGHTS", "SEGMENTATION_LOSSES", "SEGMENTATION_BACKENDS", "segmentation_loss",
+           "balanced_segmentation_loss", "task_losses", "TaskWeighting",
            "shared_parameters", "dice_loss", "segmentation_bce", "segmentation_bce_total"]
 
 TASKS: tuple[str, ...] = ("seg", "wp", "steer", "throttle", "brake", "red_light", "stop_sign", "speed")
@@ -150,6 +157,84 @@ def segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 
     return per_sample.sum() / prob.numel() + dice
 
 
+class _BalancedSegmentationLoss(torch.autograd.Function):
+    """BCE (mean) + the mean over the classes present in the labels of (1 − Dice of the class),
+    with a hand-written backward (as :class:`_SegmentationLoss`): for class c with clamped-score
+    sum P_c, pixel count N_c and true-pixel score sum I_c, D_c = P_c + N_c + s and
+    ∂(1 − (2 I_c + s) / D_c)/∂x = (2 I_c + s) / D_c² − 2·[label = c] / D_c, divided by the number
+    K of present classes."""
+
+    @staticmethod
+    def forward(ctx, prob: torch.Tensor, labels: torch.Tensor, eps: float, smooth: float,
+                use_numba: bool = False) -> torch.Tensor:
+        n, n_classes = prob.numel(), prob.shape[1]
+        lab = labels.clamp(0, n_classes - 1)
+        counts = torch.bincount(lab.reshape(-1), minlength=n_classes).to(torch.float64)
+        ctx.eps, ctx.use_numba = eps, use_numba
+        if use_numba:
+            log_sum, p_sum_np, inter_np = _kernels.segmentation_class_sums(
+                prob.detach().contiguous().numpy(), labels.contiguous().numpy(), eps, torch.get_num_threads())
+            p_sum, inter = torch.from_numpy(p_sum_np), torch.from_numpy(inter_np)
+            bce = -log_sum / n
+            ctx.save_for_backward(prob, labels)
+        else:
+            per_sample, p_true = segmentation_bce(prob, labels, eps)
+            p_sum = prob.clamp(eps, 1.0 - eps).sum(dim=(0, 2, 3)).to(torch.float64)
+            inter = torch.zeros(n_classes, dtype=torch.float64).index_add_(
+                0, lab.reshape(-1), p_true.reshape(-1).to(torch.float64))
+            bce = float(per_sample.sum()) / n
+            ctx.save_for_backward(prob, labels, p_true)
+        present = counts > 0
+        k = max(int(present.sum()), 1)
+        denom = p_sum + counts + smooth
+        dice = 1.0 - (2.0 * inter + smooth) / denom
+        zero = torch.zeros_like(denom)
+        ctx.common = torch.where(present, (2.0 * inter + smooth) / denom**2 / k, zero)
+        ctx.true_extra = torch.where(present, -2.0 / denom / k, zero)
+        return prob.new_tensor(bce + float(dice[present].sum()) / k)
+
+    @staticmethod
+    def backward(ctx, grad_out: torch.Tensor):
+        eps = ctx.eps
+        prob = ctx.saved_tensors[0]
+        n = prob.numel()
+        if ctx.use_numba:
+            labels = ctx.saved_tensors[1]
+            grad = torch.empty_like(prob, memory_format=torch.contiguous_format)
+            tracked = grad_out.requires_grad
+            _kernels.segmentation_gradient(prob.detach().contiguous().numpy(), labels.contiguous().numpy(), eps,
+                                           1.0 / n, ctx.common.numpy(), ctx.true_extra.numpy(),
+                                           1.0 if tracked else float(grad_out), torch.get_num_threads(), grad.numpy())
+            return grad * grad_out if tracked else grad, None, None, None, None
+        _, labels, p_true = ctx.saved_tensors
+        lab = labels.clamp(0, prob.shape[1] - 1).unsqueeze(1)
+        common = ctx.common.to(prob.dtype).view(1, -1, 1, 1)
+        on_true = ctx.common.to(prob.dtype)[lab] + ctx.true_extra.to(prob.dtype)[lab]
+        grad = torch.rsub(prob.clamp(eps, 1.0 - eps), 1.0).reciprocal_().mul_(1.0 / n).add_(common)
+        grad.scatter_(1, lab, p_true.reciprocal().mul_(-1.0 / n).add_(on_true))
+        grad.masked_fill_((prob - 0.5).abs_() > 0.5 - eps, 0.0)
+        return grad.mul_(grad_out), None, None, None, None
+
+
+def balanced_segmentation_loss(prob: torch.Tensor, labels: torch.Tensor, smooth: float = 1e-7,
+                               twice_differentiable: bool = False, backend: str = "auto") -> torch.Tensor:
+    """BCE (mean over every score) + the mean over the classes present in ``labels`` of
+    (1 − Dice of that class over the batch), scores clamped to [1e-6, 1 − 1e-6]
+    (:data:`SEGMENTATION_LOSSES` ``balanced``). Arguments as :func:`segmentation_loss`."""
+    _check_backend(backend)
+    if not twice_differentiable:
+        return _BalancedSegmentationLoss.apply(prob, labels, 1e-6, smooth, _numba_applies(prob, labels, backend))
+    n_classes = prob.shape[1]
+    lab = labels.clamp(0, n_classes - 1).reshape(-1)
+    per_sample, p_true = segmentation_bce(prob, labels)
+    counts = torch.bincount(lab, minlength=n_classes).to(prob.dtype)
+    p_sum = prob.clamp(1e-6, 1 - 1e-6).sum(dim=(0, 2, 3))
+    inter = torch.zeros(n_classes, dtype=prob.dtype, device=prob.device).index_add(0, lab, p_true.reshape(-1))
+    present = counts > 0
+    dice = 1.0 - (2.0 * inter + smooth) / (p_sum + counts + smooth)
+    return per_sample.sum() / prob.numel() + dice[present].sum() / max(int(present.sum()), 1)
+
+
 def segmentation_bce_total(prob: torch.Tensor, labels: torch.Tensor, eps: float = 1e-6) -> float:
     """Σ over every score of the BCE against the one-hot labels (scores clamped to [eps, 1 − eps]):
     one numba pass for float32 CPU scores, :func:`segmentation_bce` otherwise (validation's BCE_SEG)."""
@@ -161,11 +246,15 @@ def segmentation_bce_total(prob: torch.Tensor, labels: torch.Tensor, eps: float 
 
 
 def task_losses(out: dict[str, torch.Tensor], batch: dict[str, torch.Tensor],
-                twice_differentiable: bool = False) -> dict[str, torch.Tensor]:
-    """The eight task losses (unweighted) of one batch: :func:`segmentation_loss` for ``seg``,
-    L1 for the others (the red light's on its probability)."""
+                twice_differentiable: bool = False, seg_loss: str = "paper") -> dict[str, torch.Tensor]:
+    """The eight task losses (unweighted) of one batch: for ``seg`` :func:`segmentation_loss`
+    (``seg_loss`` ``paper``) or :func:`balanced_segmentation_loss` (``balanced``), L1 for the
+    others (the red light's on its probability)."""
+    if seg_loss not in SEGMENTATION_LOSSES:
+        raise ValueError(f"segmentation loss must be one of {', '.join(SEGMENTATION_LOSSES)}, not {seg_loss!r}")
+    seg_fn = segmentation_loss if seg_loss == "paper" else balanced_segmentation_loss
     return {
-        "seg": segmentation_loss(out["segmentation"], batch["semantics"], twice_differentiable=twice_differentiable),
+        "seg": seg_fn(out["segmentation"], batch["semantics"], twice_differentiable=twice_differentiable),
         "wp": F.l1_loss(out["waypoints"], batch["waypoints"]),
         "steer": F.l1_loss(out["steer"], batch["steer"]),
         "throttle": F.l1_loss(out["throttle"], batch["throttle"]),

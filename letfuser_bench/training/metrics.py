@@ -8,7 +8,8 @@ import numpy as np
 
 from letfuser_bench.envs.world.semantics import N_CLASSES, Tag
 
-__all__ = ["IOU_CLASSES", "json_numbers", "segmentation_confusion", "segmentation_iou", "task_metrics"]
+__all__ = ["IOU_CLASSES", "json_numbers", "segmentation_confusion", "segmentation_iou", "task_metrics",
+           "red_light_counts", "red_light_scores"]
 
 IOU_CLASSES: dict[str, int] = {"road": int(Tag.ROAD), "vehicle": int(Tag.VEHICLE), "pedestrian": int(Tag.PEDESTRIAN),
                                "traffic_light": int(Tag.TRAFFIC_LIGHT)}
@@ -34,6 +35,22 @@ def task_metrics(out: dict, batch: dict) -> dict[str, float]:
         "MAE_BR": float((out["brake"] - batch["brake"]).abs().sum()),
         "n": float(n),
     }
+
+
+def red_light_counts(out: dict, batch: dict) -> np.ndarray:
+    """(true positives, false negatives, false positives) of the light head over a batch: a frame
+    is a red-light frame when its label is 1, and predicted one when the probability exceeds 0.5."""
+    pred = (out["red_light"] > 0.5).cpu().numpy()
+    true = (batch["red_light"] > 0.5).cpu().numpy()
+    return np.array([(pred & true).sum(), (~pred & true).sum(), (pred & ~true).sum()], np.int64)
+
+
+def red_light_scores(counts: np.ndarray) -> dict[str, float]:
+    """``recall_TL`` (share of red-light frames the head calls red) and ``precision_TL`` (share of
+    its red calls that are red-light frames) from :func:`red_light_counts` sums (NaN where undefined)."""
+    tp, fn, fp = (int(x) for x in counts)
+    return {"recall_TL": tp / (tp + fn) if tp + fn else math.nan,
+            "precision_TL": tp / (tp + fp) if tp + fp else math.nan}
 
 
 def segmentation_confusion(scores: Any, labels: Any, n_classes: int = N_CLASSES) -> np.ndarray:

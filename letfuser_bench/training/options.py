@@ -28,12 +28,14 @@ from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 __all__ = ["parse_number", "CollectOptions", "TrainOptions", "RESUME_FREE", "STAGE_FREE", "resume_conflicts",
-           "option_name", "CONFIGS", "WEIGHTINGS"]
+           "option_name", "CONFIGS", "WEIGHTINGS", "SEG_LOSSES"]
 
 CONFIGS: tuple[str, ...] = ("lite", "paper")
 """Network configs that ``--config`` names (:func:`letfuser_bench.agents.letfuser.build_model`)."""
 WEIGHTINGS: tuple[str, ...] = ("mgn", "gradnorm", "none")
 """Multi-task weightings (:class:`letfuser_bench.training.losses.TaskWeighting`)."""
+SEG_LOSSES: tuple[str, ...] = ("paper", "balanced")
+"""Segmentation losses (:data:`letfuser_bench.training.losses.SEGMENTATION_LOSSES`)."""
 
 
 def parse_number(flag: str, text: str, kind: type) -> Any:
@@ -81,6 +83,8 @@ class TrainOptions:
         out: run folder (``best.safetensors``, ``last.pt``, ``log.jsonl``, ``curves.png``).
         epochs: train until this epoch number (a resumed run continues its count).
         weighting: 'mgn' (as coded), 'gradnorm' (as meant) or 'none' (:data:`WEIGHTINGS`).
+        seg_loss: 'paper' (BCE + Dice over the batch, as coded) or 'balanced' (BCE + the mean of
+            every present class's own Dice loss) (:data:`SEG_LOSSES`).
         resume: a ``last.pt`` to continue, or None.
         reset_best: with ``resume``, start a new stage: clear the best validation loss, the
             early-stopping count and the plateau scheduler's record.
@@ -112,6 +116,7 @@ class TrainOptions:
     out: str = "runs/letfuser"
     epochs: int = 40
     weighting: str = "mgn"
+    seg_loss: str = "paper"
     resume: str | None = None
     reset_best: bool = False
     init: str | None = None
@@ -142,6 +147,8 @@ class TrainOptions:
             raise ValueError(f"--config {self.config!r}: valid configs are {', '.join(CONFIGS)}")
         if self.weighting not in WEIGHTINGS:
             raise ValueError(f"--weighting {self.weighting!r}: valid are {', '.join(WEIGHTINGS)}")
+        if self.seg_loss not in SEG_LOSSES:
+            raise ValueError(f"--seg-loss {self.seg_loss!r}: valid are {', '.join(SEG_LOSSES)}")
         if self.epochs < 1 or self.batch_size < 1 or min(self.max_frames, self.workers, self.threads,
                                                           self.epoch_frames, self.val_frames) < 0:
             raise ValueError("--epochs and --batch-size must be >= 1; --max-frames, --epoch-frames, --val-frames, "

@@ -34,7 +34,14 @@ import numpy as np
 from letfuser_bench.envs.world.semantics import N_CLASSES
 from letfuser_bench.training.checkpoints import init_from, load_checkpoint, save_checkpoint, stored_options
 from letfuser_bench.training.curves import plot_curves
-from letfuser_bench.training.metrics import json_numbers, segmentation_confusion, segmentation_iou, task_metrics
+from letfuser_bench.training.metrics import (
+    json_numbers,
+    red_light_counts,
+    red_light_scores,
+    segmentation_confusion,
+    segmentation_iou,
+    task_metrics,
+)
 from letfuser_bench.training.options import TrainOptions, resume_conflicts
 from letfuser_bench.training.sampling import dataset_kinds, epoch_sampler, kind_sampling_weights, kind_shares
 
@@ -136,7 +143,7 @@ def train(options: TrainOptions) -> dict[str, Any]:
     for epoch in range(run.start_epoch, options.epochs):
         t0 = time.perf_counter()
         train_losses = _train_epoch(run, epoch)
-        val_losses, metrics = evaluate(run.model, run.val_loader)
+        val_losses, metrics = evaluate(run.model, run.val_loader, seg_loss=options.seg_loss)
         val_total = sum(val_losses.values())
         run.sched.step(val_total)
         if val_total < run.best - 1e-9:
@@ -277,7 +284,7 @@ def _train_epoch(run: Run, epoch: int) -> dict[str, float]:
             batch["speed"] = batch["speed"].masked_fill(hide[:, None], 0.0)
         batch = batch_to(batch, run.device)
         losses = task_losses(_forward(run.model, batch), batch,
-                             twice_differentiable=o.weighting == "mgn" and b == n_batches - 1)
+                             twice_differentiable=o.weighting == "mgn" and b == n_batches - 1, seg_loss=o.seg_loss)
         total = run.mtl.total(losses)
         run.opt.zero_grad()
         total.backward(retain_graph=o.weighting != "none")
@@ -294,7 +301,7 @@ def _save_best(run: Run, out_dir: Path, epoch: int, val_total: float, metrics: d
 
     save_weights(run.model, out_dir / "best.safetensors", extra={
         "epoch": epoch + 1, "val_loss": val_total, "metrics": json_numbers(metrics),
-        "weighting": run.options.weighting})
+        "weighting": run.options.weighting, "seg_loss": run.options.seg_loss})
 
 
 def _log_entry(run: Run, epoch: int, train_losses: dict[str, float], val_losses: dict[str, float],
@@ -320,8 +327,10 @@ def _state(run: Run, epoch: int) -> dict[str, Any]:
     return state
 
 
-def evaluate(model: Any, loader: Any) -> tuple[dict[str, float], dict[str, float]]:
-    """Mean task losses and the Table 3 metrics on a loader, plus the segmentation's IoU over the
+def evaluate(model: Any, loader: Any, seg_loss: str = "paper") -> tuple[dict[str, float], dict[str, float]]:
+    """Mean task losses (the segmentation's by ``seg_loss``, as the run trains) and the Table 3
+    metrics on a loader, plus the light head's recall and precision (``recall_TL``,
+    ``precision_TL``) and the segmentation's IoU over the
     whole loader (:func:`~letfuser_bench.training.metrics.segmentation_iou`: ``mIoU_SEG``,
     ``IoU_vehicle`` …; BCE_SEG alone hides a decoder that never predicts the small classes).
     The batches go to the model's device."""
@@ -333,19 +342,22 @@ def evaluate(model: Any, loader: Any) -> tuple[dict[str, float], dict[str, float
     device = next(model.parameters()).device
     sums = {t: 0.0 for t in TASKS}
     confusion = np.zeros((N_CLASSES, N_CLASSES), np.int64)
+    lights = np.zeros(3, np.int64)
     msum: dict[str, float] = {}
     n_batches = 0
     with torch.inference_mode():
         for batch in loader:
             batch = batch_to(batch, device)
             o = _forward(model, batch)
-            for t, v in task_losses(o, batch).items():
+            for t, v in task_losses(o, batch, seg_loss=seg_loss).items():
                 sums[t] += float(v)
             confusion += segmentation_confusion(o["segmentation"], batch["semantics"], o["segmentation"].shape[1])
+            lights += red_light_counts(o, batch)
             for k, v in task_metrics(o, batch).items():
                 msum[k] = msum.get(k, 0.0) + v
             n_batches += 1
     n = max(msum.get("n", 0.0), 1.0)
     metrics = {k: v / n for k, v in msum.items() if k != "n"}
     metrics.update(segmentation_iou(confusion))
+    metrics.update(red_light_scores(lights))
     return {t: v / max(n_batches, 1) for t, v in sums.items()}, metrics

@@ -20,11 +20,11 @@ from letfuser_bench.training.noise import NoiseSchedule
 
 
 @pytest.fixture(scope="module")
-def clean_route(tmp_path_factory) -> tuple[CollectJob, Path, int, str]:
-    """The expert's clean recording of smoke route 2 in 1WN."""
-    job = CollectJob(str(ROUTES_DIR / "smoke.xml"), 2, "1WN", str(tmp_path_factory.mktemp("clean")), 0)
-    folder, n, status = collect_route(job)
-    return job, Path(folder), n, status
+def clean_route(smoke_recordings) -> tuple[CollectJob, Path, int, str]:
+    """The expert's clean recording of smoke route 2 in 1WN (conftest.py)."""
+    rec = smoke_recordings["clean"]
+    assert rec.job == CollectJob(str(ROUTES_DIR / "smoke.xml"), 2, "1WN", rec.job.out, 0)
+    return rec.job, rec.folder, rec.frames, rec.status
 
 
 def _measurements(folder: Path) -> list[dict]:
@@ -82,11 +82,13 @@ def test_noise_schedule_covers_its_share_and_is_seeded() -> None:
         NoiseSchedule(1.0, seed=7, max_ticks=ticks)
 
 
-def test_noisy_collection_records_recovery_and_the_loader_skips_perturbed_frames(clean_route, tmp_path: Path) -> None:
+def test_noisy_collection_records_recovery_and_the_loader_skips_perturbed_frames(clean_route,
+                                                                                 smoke_recordings) -> None:
     clean_job, clean_folder, _, _ = clean_route
-    job = CollectJob(clean_job.route_file, clean_job.route_index, "1WN", str(tmp_path), 0, noise=0.2)
-    folder, n, status = collect_route(job)
-    folder = Path(folder)
+    noisy = smoke_recordings["noisy"]  # recorded beside the clean drive (conftest.py)
+    job = CollectJob(clean_job.route_file, clean_job.route_index, "1WN", noisy.job.out, 0, noise=0.2)
+    assert noisy.job == job
+    folder, n, status = noisy.folder, noisy.frames, noisy.status
     assert (status == "completed"
             and folder.name == "town05_1WN_route" + clean_folder.name.split("route")[1] + "_noise20")
     m = _measurements(folder)

@@ -10,19 +10,23 @@ import pytest
 import torch
 
 from letfuser_bench.route_sets import ROUTES_DIR
-from letfuser_bench.training.collection import CollectJob, collect_route
+from letfuser_bench.training.collection import CollectJob
 from letfuser_bench.training.dataset import LeTFuserDataset, route_folders, to_code_frame
 from letfuser_bench.training.losses import INITIAL_WEIGHTS, TASKS, TaskWeighting, task_losses
 
 
 @pytest.fixture(scope="module")
-def tiny_set(tmp_path_factory) -> Path:
+def tiny_set(tmp_path_factory, smoke_recordings) -> Path:
+    """The expert's clean recording of smoke route 2 in 1WN (conftest.py), once as itself and
+    once filed under a training town, so the set has a training and a validation split."""
     import shutil
 
+    rec = smoke_recordings["clean"]
+    assert rec.job == CollectJob(str(ROUTES_DIR / "smoke.xml"), 2, "1WN", rec.job.out, 0)
+    assert rec.status == "completed"
     root = tmp_path_factory.mktemp("data")
-    folder, _, _ = collect_route(CollectJob(str(ROUTES_DIR / "smoke.xml"), 2, "1WN", str(root), 0))
-    # the same recording filed under a training town, so the set has a training and a validation split
-    shutil.copytree(folder, root / Path(folder).name.replace("town05", "town02"))
+    shutil.copytree(rec.folder, root / rec.folder.name)
+    shutil.copytree(rec.folder, root / rec.folder.name.replace("town05", "town02"))
     return root
 
 
@@ -135,7 +139,8 @@ def test_train_cli_checkpoints_and_resumes(tiny_set: Path, tmp_path: Path) -> No
     log = [json.loads(l) for l in (out / "log.jsonl").read_text().splitlines()]
     assert [r["epoch"] for r in log] == [1, 2]
     assert set(log[-1]["metrics"]) == {"Acc_TL", "MAE_SP", "BCE_SEG", "MAE_WP", "MAE_ST", "MAE_TH", "MAE_BR",
-                                       "mIoU_SEG", "IoU_road", "IoU_vehicle", "IoU_pedestrian", "IoU_traffic_light"}
+                                       "mIoU_SEG", "IoU_road", "IoU_vehicle", "IoU_pedestrian", "IoU_traffic_light",
+                                       "recall_TL", "precision_TL"}
     assert 0.0 <= log[-1]["metrics"]["mIoU_SEG"] <= 1.0
     assert main(["--config", "huge", "--data", str(tiny_set)]) == 2
 
