@@ -72,7 +72,9 @@ def test_progress_reward_and_timeout_truncation() -> None:
     start = town.lanes.position(np.array([lane]), np.array([5.0]))[0]
     end = town.lanes.position(np.array([lane]), np.array([45.0]))[0]
     route = plan_route(town, np.array([start, end]))
-    e = DrivingEnv(town="town05", route=route, density="none")
+    # the state observation: reward and timeout do not depend on what the agent sees, and the
+    # camera rig would render each of the ~800 steps
+    e = DrivingEnv(town="town05", route=route, density="none", config={"observation": "state"})
     e.reset(seed=0)
     total = 0.0
     for _ in range(60):

@@ -126,9 +126,17 @@ def _drive(minutes: float, seed: int = 0) -> dict:
     return out
 
 
-@pytest.fixture(scope="module")
-def short_drive() -> dict:
+def _short_drive() -> dict:
     return _drive(1.5)
+
+
+_short_drive.background_for_fixture = "short_drive"  # driven beside the tests (tests/envs/conftest.py)
+
+
+@pytest.fixture(scope="module")
+def short_drive(background_drives) -> dict:
+    """1.5 simulated minutes of :func:`_drive`."""
+    return background_drives.result("short_drive", _short_drive)
 
 
 def test_no_actor_jumps(short_drive: dict) -> None:

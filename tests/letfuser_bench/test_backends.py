@@ -206,11 +206,41 @@ def test_a_user_ctrl_c_stops_the_run_with_130_and_an_intact_file(tmp_path: Path,
 
 # --------------------------------------------------------------------------- determinism, progress
 
-def test_the_file_is_the_same_with_one_or_two_workers(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+@pytest.fixture(scope="module")
+def expert_runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[int, dict | None, str, list]]:
+    """The expert on the two routes, 2 repetitions each, with 1 and with 2 workers:
+    {workers: (exit status, results file, stderr, progress messages (index, RC, sim [s]))}.
+    One drive feeds both the file comparison and the progress check."""
+    import contextlib
+    import io
+
+    from letfuser_bench.backends.progress import ProgressBoard
+    from letfuser_bench.run import main
+
+    tmp_path = tmp_path_factory.mktemp("expert_runs")
+    route = tmp_path / "start.xml"
+    route.write_text(ROUTE_XML)
+    original = ProgressBoard.progress
+    runs = {}
+    for workers in ("1", "2"):
+        seen: list[tuple[int, float, float]] = []
+        out = tmp_path / f"w{workers}.json"
+        err = io.StringIO()
+        with pytest.MonkeyPatch.context() as mp_:
+            mp_.setattr(ProgressBoard, "progress",
+                        lambda self, i, rc, sim, seen=seen: (seen.append((i, rc, sim)), original(self, i, rc, sim)))
+            with contextlib.redirect_stderr(err):
+                status = main(["--scenario", "1WN", "--routes", str(route), "--agent", "expert", "--results",
+                               str(out), "--quiet", "--overwrite", "--workers", workers, "--repetitions", "2"])
+        assert mp.active_children() == [] and _children() == [], "a worker outlived the run"
+        runs[workers] = (status, json.loads(out.read_text()) if out.exists() else None, err.getvalue(), seen)
+    return runs
+
+
+def test_the_file_is_the_same_with_one_or_two_workers(expert_runs) -> None:
     files = []
     for workers in ("1", "2"):
-        status, data, err, _ = _run(tmp_path, capsys, "expert", "--workers", workers, "--repetitions", "2",
-                                    name=f"w{workers}.json")
+        status, data, err, _ = expert_runs[workers]
         assert status == 0, err
         files.append(data)
     from letfuser_bench.backends.compare import same_results
@@ -230,24 +260,17 @@ def test_sim_budget_bounds_what_is_left() -> None:
     assert (b.done_s, b.left_s, b.total_s) == (38.0, 10.0, 48.0)
 
 
-def test_workers_send_progress_for_every_route(tmp_path: Path, capsys: pytest.CaptureFixture[str],
-                                               monkeypatch: pytest.MonkeyPatch) -> None:
-    from letfuser_bench.backends.progress import ProgressBoard
-
-    seen: list[tuple[int, float, float]] = []
-    original = ProgressBoard.progress
-    monkeypatch.setattr(ProgressBoard, "progress",
-                        lambda self, i, rc, sim: (seen.append((i, rc, sim)), original(self, i, rc, sim)))
-    status, data, err, _ = _run(tmp_path, capsys, "expert", "--workers", "2")
+def test_workers_send_progress_for_every_route(expert_runs) -> None:
+    status, data, err, seen = expert_runs["2"]
     assert status == 0, err
-    assert {i for i, _, _ in seen} == {0, 1}
-    for index in (0, 1):
+    jobs = len(_records(data))
+    assert jobs == 4  # two routes, two repetitions
+    assert {i for i, _, _ in seen} == set(range(jobs))
+    for index in range(jobs):
         sims = [s for i, _, s in seen if i == index]
         rcs = [rc for i, rc, _ in seen if i == index]
         assert sims == sorted(sims) and sims[-1] > 1.0 and rcs == sorted(rcs) and rcs[-1] > 0
 
-
-# --------------------------------------------------------------------------- bad backend input
 
 @pytest.mark.parametrize("args, needle", [
     (["--backend", "ray"], "pip install -e '.[ray]'"),
@@ -305,3 +328,58 @@ def test_the_supervisor_never_reads_a_torn_phase() -> None:
         torn += which == Phase.AGENT and time.monotonic() - since > 1.0
     writer.join()
     assert reads > 1000 and torn == 0
+
+
+def test_supervisor_steps_yield_between_looks_then_the_outcome_run_gives(tmp_path: Path) -> None:
+    """``Supervisor.steps`` (what a Ray task forwards progress between) yields ``None`` after
+    every look that ended no job, progress arrives in between, and its one outcome is the
+    record ``run`` gives for the same job."""
+    from letfuser_bench.agent_loader import resolve_agent
+    from letfuser_bench.backends.supervisor import Supervisor
+    from letfuser_bench.evaluator import RouteJob
+    from letfuser_bench.routes import load_route_set
+
+    route = tmp_path / "start.xml"
+    route.write_text(ROUTE_XML)
+    _, planned = load_route_set(str(route))
+    agent = resolve_agent("constant")
+    job = RouteJob(index=0, route=planned[0], agent_spec=agent.spec, agent_config="", scenario="1WN", seed=0,
+                   repetition=0)
+    supervisor = Supervisor(agent, 1)
+    try:
+        seen: list[tuple[int, float, float]] = []
+        steps = list(supervisor.steps([job], lambda *msg: seen.append(msg)))
+        (index, outcome), = list(supervisor.run([job]))
+    finally:
+        supervisor.close()
+    assert steps[-1] is not None and all(s is None for s in steps[:-1]) and len(steps) > 2
+    assert steps[-1][0] == index == 0
+    sims = [s for _, _, s in seen]
+    assert seen and sims == sorted(sims) and sims[-1] > 0
+    strip = {"duration_system"}
+    assert ({k: v for k, v in steps[-1][1].record["meta"].items() if k not in strip}
+            == {k: v for k, v in outcome.record["meta"].items() if k not in strip})
+    assert steps[-1][1].record["scores"] == outcome.record["scores"]
+
+
+def test_a_local_ray_instance_that_cannot_start_is_bad_input(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                             monkeypatch: pytest.MonkeyPatch) -> None:
+    """``--backend ray`` without ``--address`` starts its own ``ray start --head``; when that
+    fails the run is one line of bad input, nothing written, nothing left behind."""
+    pytest.importorskip("ray", reason="the local instance is started once Ray is importable")
+    import letfuser_bench.backends.ray_head as ray_head
+
+    made: list[ray_head.LocalHead] = []
+    original = ray_head.LocalHead.__init__
+
+    def spy(self: ray_head.LocalHead, num_cpus: int) -> None:
+        original(self, num_cpus)
+        made.append(self)
+
+    monkeypatch.setattr(ray_head.LocalHead, "__init__", spy)
+    monkeypatch.setattr(ray_head, "HEAD_FLAGS", ("--no-such-option",))
+    status, data, err, wall = _run(tmp_path, capsys, "constant", "--backend", "ray")
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert status == 2 and len(lines) == 1 and "cannot reach a local Ray instance" in lines[0], err
+    assert "no-such-option" in lines[0] and data is None and wall < 60
+    assert len(made) == 1 and not made[0]._dir.exists()

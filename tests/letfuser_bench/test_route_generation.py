@@ -31,15 +31,39 @@ def test_every_shipped_route_file_is_verified_as_it_is() -> None:
         assert not bad, f"{name}: the expert did not complete {bad}"
 
 
-@pytest.mark.parametrize("name", [s.file for s in rg.SETS if s.file.startswith("train_")])
-def test_shortest_training_route_is_still_completed_by_the_expert(name: str) -> None:
-    """A live spot check that the record still holds with today's simulator and expert."""
+TRAINING_FILES = [s.file for s in rg.SETS if s.file.startswith("train_")]
+#: processes driving the spot checks side by side: the suite runs in one process, so on the two
+#: cores CI has the second one is otherwise idle (each drive is 12-37 s on an idle machine)
+SPOT_CHECK_WORKERS = 2
+
+
+def _shortest(name: str) -> tuple[tuple, int]:
+    """The shortest route (along the lanes) of a shipped training file, and its slot in the file."""
     routes = rg._routes_of_file(ROUTES_DIR / name)
     lengths = [plan(RouteDefinition(r[0], r[1], r[2], r[3], ())).dense.length for r in routes]
     slot = int(np.argmin(lengths))
-    _, status, rc = rg.expert_status(routes[slot], slot)
+    return routes[slot], slot
+
+
+@pytest.fixture(scope="module")
+def shortest_training_drives() -> dict[str, tuple[str, str, float]]:
+    """The expert's 1WN drive of each training file's shortest route, all files' drives in
+    :data:`SPOT_CHECK_WORKERS` processes: {file: (route id, status, route completion [%])}."""
+    import multiprocessing as mp
+
+    picks = {name: _shortest(name) for name in TRAINING_FILES}
+    with mp.get_context("fork").Pool(SPOT_CHECK_WORKERS, maxtasksperchild=1) as pool:
+        out = pool.starmap(rg.expert_status, list(picks.values()), chunksize=1)
+    return {name: (route[0], status, rc) for (name, (route, _)), (_, status, rc) in zip(picks.items(), out)}
+
+
+@pytest.mark.parametrize("name", TRAINING_FILES)
+def test_shortest_training_route_is_still_completed_by_the_expert(
+        name: str, shortest_training_drives: dict[str, tuple[str, str, float]]) -> None:
+    """A live spot check that the record still holds with today's simulator and expert."""
+    route_id, status, rc = shortest_training_drives[name]
     assert status == STATUS_COMPLETED and rc == 100.0
-    assert _verification()[name]["routes"][routes[slot][0]]["status"] == status
+    assert _verification()[name]["routes"][route_id]["status"] == status
 
 
 def test_generation_without_verification_reproduces_the_shipped_smoke_set(tmp_path) -> None:

@@ -22,8 +22,7 @@ def _world(seed: int = 0, town: str = "town05", density: TrafficDensity | None =
     return w
 
 
-@pytest.fixture(scope="module")
-def five_minutes() -> dict:
+def _five_minutes_drive() -> dict:
     """Run 1WN traffic in town05 for 5 simulated minutes, collecting rule checks."""
     w = _world(seed=7)
     town = w.town
@@ -68,6 +67,15 @@ def five_minutes() -> dict:
     stats["crossings"] = list(veh.line_crossings)
     stats["stop_lanes"] = {l for l in range(town.lanes.n) if veh.stop_kind[l] == STOP}
     return stats
+
+
+_five_minutes_drive.background_for_fixture = "five_minutes"  # driven beside the tests (tests/envs/conftest.py)
+
+
+@pytest.fixture(scope="module")
+def five_minutes(background_drives) -> dict:
+    """The rule checks of 5 simulated minutes of 1WN traffic in town05 (:func:`_five_minutes_drive`)."""
+    return background_drives.result("five_minutes", _five_minutes_drive)
 
 
 def test_no_npc_runs_a_red_light(five_minutes: dict) -> None:
