@@ -7,6 +7,7 @@ exposes the privileged state criteria and the expert read.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -26,6 +27,9 @@ DT = 0.05  #: simulation step [s] (20 Hz, as the leaderboard runs)
 #: under throttle, it reads a speed of 0 (below the leaderboard's 0.1 m/s "blocked" speed).
 CONTACT_TOLERANCE = 2.0 ** -16
 CONTACT_MARGIN = 1e-3  #: clearance added when something pushes into the ego [m]
+#: below this share of its motion along an obstacle's face the ego does not slide but stands
+#: (a car driven square into a wall; cos 84°) [-]
+CONTACT_MIN_SLIDE = 0.1
 
 
 @dataclass(frozen=True)
@@ -157,8 +161,11 @@ class World:
 
         If the ego drove into the obstacles (its pose at the start of the tick was clear of
         them), it is put back along this tick's motion to the last clear pose (found by
-        bisection to within :data:`CONTACT_TOLERANCE` of the tick's motion) and loses all its
-        speed, so a car pressing into a wall stands still against it. If something moved into
+        bisection to within :data:`CONTACT_TOLERANCE` of the tick's motion) and loses the part
+        of its speed that points into them: the rest of the tick's motion and of the speed keep
+        only their component along the contact face (when that pose is clear), so a car pressing
+        into a wall stands still against it while a car scraping a guard rail slides along it
+        and can steer away, as a CARLA car does. If something moved into
         a clear-standing ego instead (a vehicle), the ego is pushed out of it by the least
         translation plus :data:`CONTACT_MARGIN`.
         """
@@ -187,6 +194,12 @@ class World:
                 else:
                     clear = mid
             x, y, yaw = pose(clear)
+            slid = self._slide(pose(clear), pose(hit), clear, (moved.x - previous.x, moved.y - previous.y),
+                               previous.yaw + d_yaw, others, touches)
+            if slid is not None:
+                (x, y, yaw), share = slid
+                self.ego.stop_against(x, y, yaw, DT, previous.speed, speed_after=share * moved.speed)
+                return
         else:
             x, y, yaw = moved.x, moved.y, moved.yaw
             push = np.zeros(2)
@@ -198,6 +211,37 @@ class World:
                 push *= 1.0 + CONTACT_MARGIN / norm
             x, y = x + float(push[0]), y + float(push[1])
         self.ego.stop_against(x, y, yaw, DT, previous.speed)
+
+    def _slide(self, clear_pose: tuple[float, float, float], hit_pose: tuple[float, float, float], clear: float,
+               motion: tuple[float, float], end_yaw: float, others: np.ndarray,
+               touches: Callable[[float, float, float], bool]) -> tuple[tuple[float, float, float], float] | None:
+        """Where the ego ends and the share of its speed it keeps when, stopped at ``clear_pose``
+        (the fraction ``clear`` of the tick's ``motion`` (dx, dy) [m]) by the obstacles it meets
+        at ``hit_pose``, it slides along their face for the rest of the tick: ((x, y [m], yaw
+        [rad]), share), with the tick's yaw ``end_yaw`` where that pose is clear (a car steering
+        away from the face), else the clear pose's; None when too little of the motion runs along
+        the face (:data:`CONTACT_MIN_SLIDE`) or the slid pose would touch again."""
+        params = self.ego_params
+        at_hit = box_corners_2d(np.array([hit_pose[:2]]), np.array([params.length]), np.array([params.width]),
+                                np.array([hit_pose[2]]))[0]
+        push = np.zeros(2)
+        for other in others:
+            push += separation_vector(at_hit, other)
+        step = np.asarray(motion, dtype=float)
+        norm, length = float(np.linalg.norm(push)), float(np.linalg.norm(step))
+        if norm == 0.0 or length == 0.0:
+            return None
+        normal = push / norm  # out of the obstacles
+        tangent = step - min(float(step @ normal), 0.0) * normal  # the motion less its part into the face
+        share = float(np.linalg.norm(tangent)) / length
+        if share < CONTACT_MIN_SLIDE:
+            return None
+        x = clear_pose[0] + (1.0 - clear) * float(tangent[0])
+        y = clear_pose[1] + (1.0 - clear) * float(tangent[1])
+        for yaw in (end_yaw, clear_pose[2]):  # the tick's full turn if it clears the face (steering away)
+            if not touches(x, y, yaw):
+                return (x, y, yaw), share
+        return None
 
     def _solid_corners(self, hits: list[Collision]) -> list[np.ndarray]:
         out = []

@@ -242,12 +242,13 @@ class EgoVehicle:
         self.state = self._on_ground(new, new.x, new.y, new.yaw, dt) if self.ground is not None else new
         return self.state
 
-    def stop_against(self, x: float, y: float, yaw: float, dt: float, speed_before: float) -> None:
-        """Rigid contact: put the body at pose (``x``, ``y`` [m], ``yaw`` [rad]) touching what it
-        hit and take away all its speed (it has no sideways freedom, so no part of the speed can
-        slide along the obstacle). ``speed_before`` [m/s] is the speed at the start of the tick,
-        so that the reported acceleration is the tick's mean."""
+    def stop_against(self, x: float, y: float, yaw: float, dt: float, speed_before: float,
+                     speed_after: float = 0.0) -> None:
+        """Rigid contact: put the body at pose (``x``, ``y`` [m], ``yaw`` [rad]) against what it
+        hit, with ``speed_after`` [m/s] left: 0 for a car stopped by the obstacle, the part of its
+        speed along the contact face for one that slides along it. ``speed_before`` [m/s] is the
+        speed at the start of the tick, so that the reported acceleration is the tick's mean."""
         s = self.state
-        new = EgoState(float(x), float(y), float(yaw), 0.0, -speed_before / dt, 0.0, 0.0, s.steer_angle, s.z,
-                       s.engine_throttle, s.pitch, s.roll)
+        new = EgoState(float(x), float(y), float(yaw), float(speed_after), (float(speed_after) - speed_before) / dt,
+                       0.0, 0.0, s.steer_angle, s.z, s.engine_throttle, s.pitch, s.roll)
         self.state = self._on_ground(new, new.x, new.y, new.yaw, None) if self.ground is not None else new

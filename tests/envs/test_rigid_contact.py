@@ -69,6 +69,35 @@ def test_full_throttle_into_a_wall_stands_still_against_it_without_bouncing() ->
     assert progress[0] == pytest.approx(WALL_AHEAD - 0.5 - 0.5 * w.ego_params.length, abs=0.01)
 
 
+def test_a_car_scraping_a_rail_slides_along_it_and_can_steer_away() -> None:
+    """A guard rail 10° across the ego's heading: the ego meets it, keeps the part of its motion
+    along the rail (no speed into it, never overlapping it), and steering away frees it; only a
+    car driven square into a wall stands still (the test above)."""
+    w, _, fwd = _world_with_wall()
+    yaw = w.ego.state.yaw
+    right = np.array([-fwd[1], fwd[0]])  # CARLA's frame is left-handed (y to the south)
+    rail_yaw = yaw - math.radians(10.0)  # from 3 m to the ego's right, converging with its path
+    rail_fwd = np.array([math.cos(rail_yaw), math.sin(rail_yaw)])
+    w.props[0] = Prop(w.ego.state.position + 5.0 * fwd + 3.0 * right + 20.0 * rail_fwd, 40.0, 0.3, 1.0, rail_yaw,
+                      CollisionClass.LAYOUT, "guard_rail", int(Tag.GUARD_RAIL), (150, 150, 150))
+    rail = box_corners_2d(w.props[0].center[None], np.array([40.0]), np.array([0.3]), np.array([rail_yaw]))[0]
+    contact, along = None, []
+    for k in range(int(9.0 / DT)):
+        # 3 s of scraping, then half a second steering away (left)
+        steer = -0.3 if contact is not None and 0 <= k - contact - int(3.0 / DT) < int(0.5 / DT) else 0.0
+        report = w.step(steer, 0.6, 0.0)
+        assert not boxes_overlap(w.ego.corners()[None], rail[None])[0]
+        if report.collisions and contact is None:
+            contact = k
+        if contact is not None:
+            along.append((float(w.ego.state.position @ rail_fwd), w.ego.state.speed))
+    assert contact is not None
+    scraping = along[: int(3.0 / DT)]
+    assert scraping[-1][0] - scraping[0][0] > 3.0  # it slid several metres along the rail
+    assert min(v for _, v in scraping[5:]) > 0.5  # never pinned at a standstill
+    assert along[-1][1] > 2.0 and not w.ego_collisions()  # steered away, driving on
+
+
 def test_released_and_braked_the_car_stays_put_against_the_wall() -> None:
     """Released and braked, the car stays put and reports no new contact."""
     w, _, _ = _world_with_wall()
