@@ -175,6 +175,7 @@ class World:
         params = self.ego_params
         others = np.array(obstacles)
         d_yaw = float((moved.yaw - previous.yaw + np.pi) % (2 * np.pi) - np.pi)
+        kept = 0.0  # speed left after the contact [m/s]: only a slide along the face keeps some
 
         def pose(f: float) -> tuple[float, float, float]:
             return (previous.x + f * (moved.x - previous.x), previous.y + f * (moved.y - previous.y),
@@ -198,8 +199,7 @@ class World:
                                previous.yaw + d_yaw, others, touches)
             if slid is not None:
                 (x, y, yaw), share = slid
-                self.ego.stop_against(x, y, yaw, DT, previous.speed, speed_after=share * moved.speed)
-                return
+                kept = share * moved.speed
         else:
             x, y, yaw = moved.x, moved.y, moved.yaw
             push = np.zeros(2)
@@ -210,7 +210,7 @@ class World:
             if norm > 0:
                 push *= 1.0 + CONTACT_MARGIN / norm
             x, y = x + float(push[0]), y + float(push[1])
-        self.ego.stop_against(x, y, yaw, DT, previous.speed)
+        self.ego.stop_against(x, y, yaw, DT, previous.speed, speed_after=kept)
 
     def _slide(self, clear_pose: tuple[float, float, float], hit_pose: tuple[float, float, float], clear: float,
                motion: tuple[float, float], end_yaw: float, others: np.ndarray,
